@@ -1,0 +1,322 @@
+/*---------------------------------------------------------------------------*\
+  rockIceFoam: verification of the steady inclined-column solver
+  (granularCore::inclinedColumn, the engine of ngfColumn)
+
+  - local model, one species: against the exact Bagnold profile
+  - NGF on a segregated creeping layer: order by refinement and the
+    non-local creep below the yield of the rock-rich base
+  - the direct tridiagonal solve against Eigen's SparseLU
+\*---------------------------------------------------------------------------*/
+
+#include "inclinedColumn.H"
+#include "fluidity.H"
+#include "inputError.H"
+
+#include <Eigen/Sparse>
+#include <gtest/gtest.h>
+#include <cmath>
+
+using namespace granularCore;
+
+namespace
+{
+
+const double deg = M_PI/180;
+const muILaw rockLaw = table1("gravityDriven", 0.6);
+const muILaw iceLaw = table1("gravityDriven", 0.01);
+
+columnResult solveRock(int N, columnSettings::meshGrading grading)
+{
+    static const mixtureRheology rock =
+        mixtureRheology::oneSpecies({0.005, 2500}, rockLaw);
+    static const concentrationProfile C = concentrationProfile::uniform(0);
+    columnSettings s;
+    s.theta = 25*deg;
+    s.H = 0.1;
+    s.lambda = 0;
+    s.nCells = N;
+    s.grading = grading;
+    return inclinedColumn(rock, C, s).solve();
+}
+
+double maxAbsErrorToBagnold(const columnResult& r)
+{
+    const bagnoldProfile exact(rockLaw, 0.005, 0.1, 0.6, 9.81, 25*deg);
+    double e = 0;
+    for (Eigen::Index j = 0; j < r.z.size(); ++j)
+    {
+        e = std::max(e, std::abs(r.u(j) - exact.velocity(r.z(j))));
+    }
+    return e;
+}
+
+// The segregated creeping case of Cui et al. Fig. 6a-c in idealised form:
+// R = 0.7, C_i = 0.3 below and 0.95 above mid-height, theta = 16 deg
+struct creepCase
+{
+    mixtureRheology mixture
+    {
+        {0.005, 2500}, {0.005/0.7, 1000}, rockLaw, iceLaw, iceLaw
+    };
+    concentrationProfile C = concentrationProfile::step(0.05, 0.3, 0.95);
+
+    columnResult solve(int N, double lambda) const
+    {
+        columnSettings s;
+        s.theta = 16*deg;
+        s.H = 0.1;
+        s.lambda = lambda;
+        s.nCells = N;
+        return inclinedColumn(mixture, C, s).solve();
+    }
+};
+
+} // End anonymous namespace
+
+
+TEST(bagnold, maxRelativeErrorBelow1e3At400Cells)
+{
+    const columnResult r = solveRock(400, columnSettings::meshGrading::surface);
+    ASSERT_EQ(r.status, columnStatus::flowing) << r.message;
+    const bagnoldProfile exact(rockLaw, 0.005, 0.1, 0.6, 9.81, 25*deg);
+    double maxRel = 0;
+    for (Eigen::Index j = 1; j < r.z.size(); ++j)
+    {
+        const double ue = exact.velocity(r.z(j));
+        maxRel = std::max(maxRel, std::abs(r.u(j) - ue)/ue);
+    }
+    RecordProperty("maxRelativeError", std::to_string(maxRel));
+    EXPECT_LT(maxRel, 1e-3);
+    // Uniform I through the layer (local limit)
+    for (Eigen::Index j = 0; j + 1 < r.z.size(); ++j)
+    {
+        EXPECT_NEAR(r.I(j), exact.inertialNumber, 1e-9);
+    }
+}
+
+
+TEST(bagnold, secondOrderOverThreeRefinements)
+{
+    double e[4];
+    int N = 50;
+    for (double& ek : e)
+    {
+        ek = maxAbsErrorToBagnold(solveRock(N, columnSettings::meshGrading::surface));
+        N *= 2;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+        const double order = std::log2(e[k]/e[k+1]);
+        EXPECT_GE(order, 1.8) << "refinement " << k;
+        EXPECT_LE(order, 2.2) << "refinement " << k;
+    }
+}
+
+
+TEST(bagnold, uniformMeshConvergesButLosesOrderAtTheFreeSurface)
+{
+    // Without grading, G_loc ~ sqrt(H - z) limits the trapezoid rule to
+    // order 1.5: the reason the surface-graded mesh is the default
+    const double e1 = maxAbsErrorToBagnold(solveRock(200, columnSettings::meshGrading::uniform));
+    const double e2 = maxAbsErrorToBagnold(solveRock(400, columnSettings::meshGrading::uniform));
+    const double order = std::log2(e1/e2);
+    EXPECT_GT(order, 1.3);
+    EXPECT_LT(order, 1.7);
+}
+
+
+TEST(ngf, secondOrderByRefinementOnSegregatedCreepingLayer)
+{
+    // Richardson estimate from nested meshes: the nodes of N are nodes of
+    // 2N and 4N, so differences are taken at common nodes
+    const creepCase c;
+    const int N0 = 100;
+    columnResult r[4];
+    for (int k = 0; k < 4; ++k)
+    {
+        r[k] = c.solve(N0 << k, 0.4);
+        ASSERT_EQ(r[k].status, columnStatus::flowing) << r[k].message;
+    }
+    auto diff = [&](int k)
+    {
+        double d = 0;
+        for (int j = 0; j <= N0; ++j)
+        {
+            d = std::max(d, std::abs(r[k].u(j << k) - r[k+1].u(j << (k+1))));
+        }
+        return d;
+    };
+    for (int k = 0; k < 2; ++k)
+    {
+        const double order = std::log2(diff(k)/diff(k+1));
+        EXPECT_GE(order, 1.8) << "refinement " << k;
+        EXPECT_LE(order, 2.2) << "refinement " << k;
+    }
+}
+
+
+TEST(ngf, creepingBaseIsNonLocal)
+{
+    const creepCase c;
+    const columnResult ngf = c.solve(400, 0.4);
+    const columnResult local = c.solve(400, 0);
+    ASSERT_EQ(ngf.status, columnStatus::flowing);
+    ASSERT_EQ(local.status, columnStatus::flowing);
+
+    // The base is rock-rich and below its yield: mu1bar > tan(theta) there
+    EXPECT_GT(ngf.mu1(10), std::tan(16*deg));
+    EXPECT_LT(ngf.mu1(390), std::tan(16*deg));
+
+    int creepNodes = 0;
+    for (Eigen::Index j = 1; j < ngf.z.size(); ++j)
+    {
+        if (ngf.z(j) < 0.05)
+        {
+            EXPECT_EQ(local.u(j), 0) << "local creep at z = " << ngf.z(j);
+            EXPECT_GT(ngf.G(j), 0) << "no fluidity at z = " << ngf.z(j);
+            ++creepNodes;
+        }
+    }
+    EXPECT_GT(creepNodes, 50);
+    // Creep is slow compared with the flowing top, but not negligible
+    const double uMid = ngf.u(ngf.z.size()/2);
+    const double uTop = ngf.u(ngf.z.size() - 1);
+    EXPECT_GT(uMid/uTop, 1e-4);
+    EXPECT_LT(uMid/uTop, 0.5);
+    // G stays non-negative and the profile monotone
+    for (Eigen::Index j = 1; j < ngf.z.size(); ++j)
+    {
+        EXPECT_GE(ngf.G(j), 0);
+        EXPECT_GE(ngf.u(j), ngf.u(j-1));
+    }
+}
+
+
+TEST(ngf, approachesLocalModelAsLambdaVanishes)
+{
+    const mixtureRheology rock = mixtureRheology::oneSpecies({0.005, 2500}, rockLaw);
+    const concentrationProfile C = concentrationProfile::uniform(0);
+    columnSettings s;
+    s.theta = 25*deg;
+    s.H = 0.1;
+    s.nCells = 4000;
+    const bagnoldProfile exact(rockLaw, 0.005, 0.1, 0.6, 9.81, 25*deg);
+    double previous = 1;
+    for (double lambda : {0.4, 0.1, 0.02})
+    {
+        s.lambda = lambda;
+        const columnResult r = inclinedColumn(rock, C, s).solve();
+        const double rel = std::abs(r.u(s.nCells)/exact.velocity(0.1) - 1);
+        EXPECT_LT(rel, previous);
+        previous = rel;
+    }
+    EXPECT_LT(previous, 0.02);
+}
+
+
+TEST(tridiagonal, directSolveMatchesSparseLU)
+{
+    const creepCase c;
+    columnSettings s;
+    s.theta = 16*deg;
+    s.H = 0.1;
+    s.nCells = 64;
+    const inclinedColumn col(c.mixture, c.C, s);
+    tridiagonalSystem sys;
+    col.assemble(col.nodes(), sys);
+
+    const int n = s.nCells;
+    Eigen::SparseMatrix<double> A(n, n);
+    std::vector<Eigen::Triplet<double>> t;
+    for (int i = 0; i < n; ++i)
+    {
+        t.emplace_back(i, i, sys.diag(i));
+        if (i > 0) t.emplace_back(i, i - 1, sys.lower(i));
+        if (i + 1 < n) t.emplace_back(i, i + 1, sys.upper(i));
+    }
+    A.setFromTriplets(t.begin(), t.end());
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+    const Eigen::VectorXd ref = lu.solve(sys.rhs);
+
+    Eigen::VectorXd x;
+    solveTridiagonal(sys, x);
+    EXPECT_LT((x - ref).lpNorm<Eigen::Infinity>(), 1e-12*ref.lpNorm<Eigen::Infinity>());
+    // Symmetric M-matrix: off-diagonals non-positive, lower(i) = upper(i-1)
+    for (int i = 1; i < n; ++i)
+    {
+        EXPECT_LE(sys.lower(i), 0);
+        EXPECT_DOUBLE_EQ(sys.lower(i), sys.upper(i-1));
+    }
+}
+
+
+TEST(outcome, staticAndAcceleratingLayersAreReported)
+{
+    const creepCase c;
+    columnSettings s;
+    s.H = 0.1;
+    s.nCells = 100;
+
+    // Below the ice yield everywhere: the zero profile
+    s.theta = std::atan(0.14);
+    columnResult r = inclinedColumn(c.mixture, c.C, s).solve();
+    EXPECT_EQ(r.status, columnStatus::staticLayer);
+    EXPECT_EQ(r.u.maxCoeff(), 0);
+    EXPECT_NE(r.message.find("static"), std::string::npos);
+
+    // Above mu2bar of the ice-rich top (0.44) but below that of the rock-rich
+    // base: no steady state, located at the step
+    s.theta = std::atan(0.45);
+    r = inclinedColumn(c.mixture, c.C, s).solve();
+    EXPECT_EQ(r.status, columnStatus::noSteadyState);
+    EXPECT_NEAR(r.zNoSteadyState, 0.05, 1e-12);
+    EXPECT_NE(r.message.find("no steady state"), std::string::npos);
+}
+
+
+TEST(settings, outOfRangeSettingsAreRejectedByName)
+{
+    const creepCase c;
+    auto keyFor = [&](columnSettings s)
+    {
+        try
+        {
+            inclinedColumn(c.mixture, c.C, s);
+        }
+        catch (const inputError& e)
+        {
+            return e.key();
+        }
+        return std::string("<no error>");
+    };
+    columnSettings ok;
+    ok.theta = 16*deg;
+    ok.H = 0.1;
+    EXPECT_EQ(keyFor(ok), "<no error>");
+    columnSettings s = ok; s.theta = 95*deg; EXPECT_EQ(keyFor(s), "theta");
+    s = ok; s.H = 0; EXPECT_EQ(keyFor(s), "H");
+    s = ok; s.phi = 1.5; EXPECT_EQ(keyFor(s), "phi");
+    s = ok; s.lambda = -0.1; EXPECT_EQ(keyFor(s), "lambda");
+    s = ok; s.nCells = 1; EXPECT_EQ(keyFor(s), "nCells");
+}
+
+
+TEST(concentrationProfile, exactIntegralsAndOneSidedValues)
+{
+    const concentrationProfile step = concentrationProfile::step(0.05, 0.3, 0.95);
+    EXPECT_NEAR(step.integral(0, 0.1), 0.05*0.3 + 0.05*0.95, 1e-15);
+    EXPECT_DOUBLE_EQ(step.valueBelow(0.05), 0.3);
+    EXPECT_DOUBLE_EQ(step.valueAbove(0.05), 0.95);
+
+    const concentrationProfile t =
+        concentrationProfile::table({0.0, 0.02, 0.1}, {0.2, 0.6, 1.0});
+    // Trapezoids of the two linear pieces, and constant beyond the ends
+    EXPECT_NEAR(t.integral(0, 0.1), 0.02*0.4 + 0.08*0.8, 1e-15);
+    EXPECT_NEAR(t.integral(-0.01, 0), 0.01*0.2, 1e-15);
+    EXPECT_NEAR(t.value(0.06), 0.8, 1e-15);
+    EXPECT_EQ(t.breakpoints(0, 0.1).size(), 1u);
+
+    EXPECT_THROW(concentrationProfile::table({0.0, 0.0}, {0.1, 0.2}), inputError);
+    EXPECT_THROW(concentrationProfile::table({0.0, 0.1}, {0.1, NAN}), inputError);
+    EXPECT_THROW(concentrationProfile::uniform(1.01), inputError);
+}

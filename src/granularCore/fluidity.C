@@ -1,0 +1,91 @@
+#include "fluidity.H"
+
+#include <cmath>
+#include <limits>
+
+namespace granularCore
+{
+
+double localShearRate
+(
+    double mu,
+    double P,
+    double rho,
+    double d,
+    const muILaw& law
+)
+{
+    if (mu <= law.mu1)
+    {
+        return 0;   // Heaviside H(mu - mu1) of Eq. 8
+    }
+    if (mu >= law.mu2)
+    {
+        return std::numeric_limits<double>::infinity();
+    }
+    const double Ppos = P > 0 ? P : 0;
+    return law.inertialNumber(mu)*std::sqrt(Ppos/rho)/d;
+}
+
+
+double localFluidity
+(
+    double mu,
+    double P,
+    double rho,
+    double d,
+    const muILaw& law
+)
+{
+    // Eq. 8: G_loc = gammaDot_loc/mu; the Heaviside factor is applied
+    // first so that mu = 0 (a level bed) gives 0, not 0/0
+    if (mu <= law.mu1)
+    {
+        return 0;
+    }
+    return localShearRate(mu, P, rho, d, law)/mu;
+}
+
+
+double inverseXiSquared(double mu, double mu1, double lambda, double d)
+{
+    // Eq. 9: xi = lambda d/sqrt(|mu - mu1|), so 1/xi^2 = |mu - mu1|/(lambda d)^2
+    const double ld = lambda*d;
+    return std::abs(mu - mu1)/(ld*ld);
+}
+
+
+bagnoldProfile::bagnoldProfile
+(
+    const muILaw& law,
+    double d,
+    double H,
+    double phi,
+    double g,
+    double theta
+)
+:
+    inertialNumber(law.inertialNumber(std::tan(theta))),
+    d(d),
+    H(H),
+    phi(phi),
+    g(g),
+    theta(theta)
+{}
+
+
+double bagnoldProfile::velocity(double z) const
+{
+    const double depth = H - z > 0 ? H - z : 0;
+    return (2.0/3.0)*(inertialNumber/d)*std::sqrt(phi*g*std::cos(theta))
+        *(std::pow(H, 1.5) - std::pow(depth, 1.5));
+}
+
+
+double bagnoldProfile::shearRate(double z) const
+{
+    const double depth = H - z > 0 ? H - z : 0;
+    return (inertialNumber/d)*std::sqrt(phi*g*std::cos(theta)*depth);
+}
+
+} // End namespace granularCore

@@ -1,0 +1,164 @@
+/*---------------------------------------------------------------------------*\
+  rockIceFoam: granularCore
+
+Class
+    granularCore::inclinedColumn
+
+Description
+    Steady, fully developed flow of a granular layer of thickness H on a
+    slope theta (design.md section 2; Cui et al. Section 3.3):
+
+      - mu = tan(theta) through the whole layer (momentum balance);
+      - pressure, either lithostatic,
+            P(z) = phi g cos(theta) int_z^H rho(C_i(z')) dz',
+        or the paper's simplification P = rho(C_i(z)) phi g cos(theta) (H - z);
+      - local model (lambda = 0): G = G_loc of Eq. 8 pointwise;
+      - NGF model (lambda > 0): the bounded form of Eqs. 7 and 9,
+            (1/xi^2) G - G'' = (1/xi^2) G_loc,   1/xi^2 = |mu - mu1bar|/(lambda d)^2,
+        with G(0) = 0 at the base and G'(H) = 0 at the free surface;
+      - u(z) = int_0^z mu G dz' (Eq. 6: gammaDot = mu G).
+
+    Discretisation: vertex-centred finite volumes on N cells (N+1 nodes,
+    node 0 on the base). The dual-cell integrals of 1/xi^2 and of
+    (1/xi^2) G_loc are split at the concentration profile's breakpoints;
+    on each piece C_i is taken at the midpoint and G_loc ~ sqrt(P) is
+    integrated exactly for a linear P, so neither a sharp C_i step nor the
+    free surface (P -> 0, where G_loc has an infinite slope) reduces the
+    order below two; a step that falls on a node (the usual case: a step at
+    a round height on a uniform mesh) gives the cleanest convergence. The
+    tridiagonal system is solved directly (Thomas algorithm, O(N)) on Eigen
+    vectors; u is integrated with the trapezoid rule, piecewise across
+    breakpoints for the local model whose G jumps at a step.
+
+    The mesh is uniform (default) or graded towards the free surface with
+    z = H (1 - (1 - s)^2), s uniform. In the local model G = G_loc ~
+    sqrt(H - z) near the surface, which limits the trapezoid rule for u to
+    order 1.5 on a uniform mesh; the graded mesh makes sqrt(H - z) smooth in
+    s and restores order two.
+
+    Outcome: flowing; static (mu <= mu1bar everywhere: the zero profile);
+    or noSteadyState (mu >= mu2bar somewhere: accelerating flow, reported
+    with the lowest height where it happens; the profile is not computed).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularCore_inclinedColumn_H
+#define granularCore_inclinedColumn_H
+
+#include "mixtureRheology.H"
+#include "concentrationProfile.H"
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace granularCore
+{
+
+struct columnSettings
+{
+    enum class meshGrading { uniform, surface };
+    enum class pressureModel { lithostatic, localDensity };
+
+    double theta = 0;       //!< slope angle [rad]
+    double H = 0;           //!< layer thickness [m]
+    double phi = 0.6;       //!< solid volume fraction
+    double g = 9.81;        //!< gravity [m/s^2]
+    double lambda = 0.4;    //!< NGF amplitude; 0 selects the local model
+    int nCells = 400;
+    meshGrading grading = meshGrading::uniform;
+    pressureModel pressure = pressureModel::lithostatic;
+
+    //- Throw inputError naming the setting unless all are in range
+    void validate() const;
+};
+
+
+enum class columnStatus { flowing, staticLayer, noSteadyState };
+
+
+struct columnResult
+{
+    columnStatus status = columnStatus::flowing;
+
+    //- Lowest height where mu >= mu2bar (noSteadyState only)
+    double zNoSteadyState = 0;
+
+    //- One-line description of the outcome
+    std::string message;
+
+    //- Node values, base (index 0) to free surface (index N)
+    Eigen::VectorXd z, Ci, P, mu1, mu2, G, gammaDot, I, u;
+};
+
+
+//- Coefficients of the tridiagonal system for G at nodes 1..N
+struct tridiagonalSystem
+{
+    Eigen::VectorXd lower, diag, upper, rhs;   // lower(0), upper(N-1) unused
+};
+
+//- Solve a tridiagonal system in O(N) (Thomas algorithm; the NGF matrix is
+//  a symmetric M-matrix, so no pivoting is needed)
+void solveTridiagonal(const tridiagonalSystem& s, Eigen::VectorXd& x);
+
+
+class inclinedColumn
+{
+    const mixtureRheology& mixture_;
+    const concentrationProfile& concentration_;
+    columnSettings settings_;
+
+    //- mu = tan(theta) and phi g cos(theta)
+    double mu_, pg_;
+
+    //- Concentration steps strictly inside the layer, ascending
+    std::vector<double> steps_;
+
+    //- Quantities at one point of the layer
+    struct pointState
+    {
+        double Ci, d, rho, P;
+        muILaw law;
+    };
+
+    pointState at(double z, double Ci) const;
+
+    //- Pressure at z for grain density rho (used by the local-density
+    //  pressure model only)
+    double pressure(double z, double rho) const;
+
+    //- Integral of the grain density rho over [a, b]
+    double weight(double a, double b) const;
+
+public:
+
+    inclinedColumn
+    (
+        const mixtureRheology& mixture,
+        const concentrationProfile& concentration,
+        const columnSettings& settings
+    );
+
+    const columnSettings& settings() const noexcept { return settings_; }
+
+    //- Node heights of the mesh
+    Eigen::VectorXd nodes() const;
+
+    //- Assemble the NGF system (exposed for verification)
+    void assemble(const Eigen::VectorXd& z, tridiagonalSystem& sys) const;
+
+    //- Solve; result storage is reused when already of the right size
+    void solve(columnResult& result) const;
+
+    columnResult solve() const
+    {
+        columnResult r;
+        solve(r);
+        return r;
+    }
+};
+
+} // End namespace granularCore
+
+#endif
