@@ -49,7 +49,7 @@ struct Options {
     std::string caseDir, atoms, contacts, series, meta, out;
     double slab = 2.0;       // slab thickness in small diameters
     double dS = -1;          // small diameter [m] (default: meta params.dS, else measured)
-    int typeBase = 1, typeRock = 2, typeIce = 3;
+    int typeBase = 1, typeRock = 2, typeIce = 3, typeLid = 4;
     std::string command;
 };
 
@@ -57,14 +57,14 @@ struct Options {
     std::cerr << "demProfiles: " << msg << "\n"
               << "usage: demProfiles CASE_DIR [-o OUT.h5] [--slab N] [--dS D]\n"
               << "       demProfiles --atoms A.dump --contacts C.dump [--series S.tsv] [--meta M] -o OUT.h5\n"
-              << "       [--types BASE,ROCK,ICE]  (atom types, default 1,2,3)\n";
+              << "       [--types BASE,ROCK,ICE[,LID]]  (atom types, default 1,2,3,4; base and lid are walls)\n";
     std::exit(2);
 }
 
-// Species index: 0 rock, 1 ice, 2 base, -1 other
+// Species index: 0 rock, 1 ice, 2 wall (base, or the lid of the shear cell), -1 other
 struct Species {
-    int base, rock, ice;
-    int operator()(int t) const { return t == rock ? 0 : t == ice ? 1 : t == base ? 2 : -1; }
+    int base, rock, ice, lid;
+    int operator()(int t) const { return t == rock ? 0 : t == ice ? 1 : (t == base || t == lid) ? 2 : -1; }
 };
 
 // growable per-slab accumulators
@@ -180,7 +180,7 @@ std::vector<SeriesRow> readSeries(const std::string& path) {
 }
 
 int run(const Options& o) {
-    Species sp{o.typeBase, o.typeRock, o.typeIce};
+    Species sp{o.typeBase, o.typeRock, o.typeIce, o.typeLid};
     std::vector<std::pair<std::string, std::string>> meta;
     if (!o.meta.empty()) meta = readMeta(o.meta);
     auto metaNum = [&](const std::string& k, double def) {
@@ -235,7 +235,7 @@ int run(const Options& o) {
                 sumD[size_t(k)] += 2 * a.r;
                 sumRho[size_t(k)] += a.m / (4.0 / 3.0 * PI * a.r * a.r * a.r);
                 cnt[size_t(k)] += 1;
-                if (k == 2) {
+                if (k == 2 && a.type == o.typeBase) {
                     baseTopSum += a.x[2] + a.r;
                     baseTopCnt += 1;
                 }
@@ -612,8 +612,8 @@ int main(int argc, char** argv) {
         else if (a == "--dS") o.dS = numArg(val(i));
         else if (a == "--types") {
             std::string s = val(i);
-            if (std::sscanf(s.c_str(), "%d,%d,%d", &o.typeBase, &o.typeRock, &o.typeIce) != 3)
-                usage("--types needs BASE,ROCK,ICE");
+            int nt = std::sscanf(s.c_str(), "%d,%d,%d,%d", &o.typeBase, &o.typeRock, &o.typeIce, &o.typeLid);
+            if (nt < 3) usage("--types needs BASE,ROCK,ICE[,LID]");
         } else if (a == "-h" || a == "--help") usage("help");
         else if (!a.empty() && a[0] == '-') usage("unknown option " + a);
         else if (o.caseDir.empty()) o.caseDir = a;

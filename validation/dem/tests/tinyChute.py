@@ -73,6 +73,23 @@ r = subprocess.run([BIN, tr, "-o", os.path.join(work, "trunc.h5")], capture_outp
 if r.returncode != 1 or "atoms.dump:" not in r.stderr or os.path.exists(os.path.join(work, "trunc.h5")):
     fails.append("truncated dump not rejected cleanly: rc %d, %s" % (r.returncode, r.stderr.strip()))
 print(r.stderr.strip())
+# the planar shear cell: the lid carries P, so the middle slabs must carry about P
+cmd = [sys.executable, os.path.join(DEM, "runCase"), "tiny_shear", "--template", "shear", "--work", work,
+       "--Lxd", "6", "--Lyd", "4", "--Hd", "6", "--Ci", "0.5", "--mu_ri", "0.1", "--P", "1000", "--gd", "10",
+       "--chunk", "0.05", "--tmin", "1", "--tmax", "1", "--no-steady", "--tavg", "0.03", "--tdump", "0.01",
+       "--progress", "5"]
+print(" ".join(cmd), flush=True)
+subprocess.run(cmd, check=True)
+out2 = os.path.join(work, "tiny_shear.h5")
+subprocess.run([BIN, os.path.join(work, "tiny_shear"), "-o", out2], check=True)
+with h5py.File(out2, "r") as f:
+    p = f["profiles"]
+    zb, zs = f.attrs["demProfiles.z_bed_m"], f.attrs["demProfiles.z_surface_m"]
+    mid = np.argmin(abs(p["z"][:] - 0.5 * (zb + zs)))
+    if not (0.75 < p["P"][mid] / 1000.0 < 1.25):
+        fails.append("shear cell: middle-slab P %.0f Pa vs 1000 Pa on the lid" % p["P"][mid])
+    if not (p["u"][mid] > 0 and 0 < p["mu"][mid] < 1):
+        fails.append("shear cell: middle slab u %.3g, mu %.3g" % (p["u"][mid], p["mu"][mid]))
 if fails:
     print("tinyChute: FAILED\n  " + "\n  ".join(fails))
     sys.exit(1)
