@@ -37,7 +37,7 @@ foreach(name granularCore inclinedColumn)
 endforeach()
 
 # End-to-end tests of the applications and cases (scripts next to this file)
-file(GLOB E2E_SCRIPTS "${CMAKE_CURRENT_SOURCE_DIR}/cases/*.sh")
+file(GLOB E2E_SCRIPTS "${CMAKE_CURRENT_SOURCE_DIR}/cases/*Test.sh")
 foreach(script ${E2E_SCRIPTS})
     get_filename_component(tname "${script}" NAME_WE)
     add_test(NAME case.${tname} COMMAND bash "${script}")

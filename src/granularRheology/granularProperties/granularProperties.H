@@ -1,0 +1,135 @@
+/*---------------------------------------------------------------------------*\
+  rockIceFoam: granularRheology
+
+Class
+    Foam::granularProperties
+
+Description
+    The scene's granular description, read from one dictionary
+    (constant/granularProperties): which effects are simulated and the
+    material data they need. It is the single place where a case names its
+    effects; everything that is off allocates nothing and solves nothing.
+
+    \verbatim
+    rheology    nonLocal;            // local | nonLocal   (Eq. 1 / Eqs. 6-9)
+    mixture     contactProbability;  // oneSpecies | contactProbability (Eqs. 2-5)
+    segregation none;                // a segregationModel name
+
+    phi         0.6;                 // solid volume fraction (pressure of
+                                     // the steady column, Cui et al. 3.3)
+    species
+    {
+        rock { d 0.005;  rho 2500; }
+        ice  { d 0.005;  rho 1000; }
+    }
+    muI                              // Eq. 1 coefficients per contact type
+    {
+        rockRock { mu1 0.38;  mu2 0.74; I0 0.412; }
+        iceIce   { mu1 0.144; mu2 0.44; I0 0.147; }
+        rockIce  { mu1 0.144; mu2 0.44; I0 0.147; }
+    }
+    oneSpeciesCoeffs { species rock; }  // mixture oneSpecies: which grain
+    nonLocalCoeffs   { lambda 0.4; }    // rheology nonLocal: Eq. 9
+    \endverbatim
+
+    A one-species scene needs only its own species and contact law
+    (rock: species.rock and muI.rockRock; ice: species.ice and muI.iceIce).
+    Every value is checked (mu1 < mu2, I0 > 0, d, rho > 0, 0 < phi <= 1,
+    lambda > 0); a wrong or missing entry is a FatalIOError that names the
+    key and the file.
+
+SourceFiles
+    granularProperties.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularProperties_H
+#define granularProperties_H
+
+#include "dictionary.H"
+#include "Enum.H"
+#include "MinMax.H"
+#include "mixtureRheology.H"
+
+#include <memory>
+
+namespace Foam
+{
+
+class granularProperties
+{
+public:
+
+    enum class rheologyType { local, nonLocal };
+    enum class mixtureType { oneSpecies, contactProbability };
+
+    static const Enum<rheologyType> rheologyTypeNames;
+    static const Enum<mixtureType> mixtureTypeNames;
+
+private:
+
+    rheologyType rheology_;
+    mixtureType mixture_;
+    word segregation_;
+    word oneSpeciesName_;
+    scalar phi_;
+    scalar lambda_;
+    std::unique_ptr<granularCore::mixtureRheology> mixtureRheology_;
+
+public:
+
+    //- Read from the dictionary (its name is the file used in errors)
+    explicit granularProperties(const dictionary& dict);
+
+    //- Re-read everything; FatalIOError on bad input
+    void read(const dictionary& dict);
+
+    rheologyType rheology() const noexcept { return rheology_; }
+    mixtureType mixture() const noexcept { return mixture_; }
+    bool nonLocal() const noexcept { return rheology_ == rheologyType::nonLocal; }
+    bool isMixture() const noexcept
+    {
+        return mixture_ == mixtureType::contactProbability;
+    }
+
+    //- Name of the selected segregation model ("none" when off)
+    const word& segregation() const noexcept { return segregation_; }
+
+    //- "rock" or "ice" for a one-species scene
+    const word& oneSpeciesName() const noexcept { return oneSpeciesName_; }
+
+    //- Ice concentration that a one-species scene stands for (0 or 1)
+    scalar oneSpeciesConcentration() const noexcept
+    {
+        return oneSpeciesName_ == "ice" ? 1 : 0;
+    }
+
+    scalar phi() const noexcept { return phi_; }
+
+    //- NGF amplitude lambda (0 for the local rheology)
+    scalar lambda() const noexcept { return lambda_; }
+
+    //- The mixture (a one-species scene is a mixture of one grain)
+    const granularCore::mixtureRheology& mixtureRheology() const
+    {
+        return *mixtureRheology_;
+    }
+
+    //- One line per active effect, for the solver's start-up log
+    void writeSummary(Ostream& os) const;
+};
+
+
+//- Run f; turn a granularCore::inputError into a FatalIOError on dict that
+//  names the full key (dotted path below dict) and dict's file and line
+template<class Function>
+auto checkedInput(const dictionary& dict, Function&& f) -> decltype(f());
+
+//- The subdictionary reached by the dotted path in key as far as it exists
+const dictionary& dictionaryOfKey(const dictionary& dict, const std::string& key);
+
+} // End namespace Foam
+
+#include "granularPropertiesTemplates.C"
+
+#endif
