@@ -40,11 +40,13 @@ void columnSettings::validate() const
 }
 
 
-void solveTridiagonal(const tridiagonalSystem& s, Eigen::VectorXd& x)
+void solveTridiagonal(tridiagonalSystem& s, Eigen::Ref<Eigen::VectorXd> x)
 {
     const Eigen::Index n = s.diag.size();
-    Eigen::VectorXd c(n), d(n);
-    x.resize(n);
+    Eigen::VectorXd& c = s.scratchC;
+    Eigen::VectorXd& d = s.scratchD;
+    c.resize(n);
+    d.resize(n);
 
     // Forward elimination
     c(0) = n > 1 ? s.upper(0)/s.diag(0) : 0;
@@ -112,11 +114,11 @@ inclinedColumn::pointState inclinedColumn::at(double z, double Ci) const
 }
 
 
-Eigen::VectorXd inclinedColumn::nodes() const
+void inclinedColumn::nodes(Eigen::VectorXd& z) const
 {
     const int N = settings_.nCells;
     const double H = settings_.H;
-    Eigen::VectorXd z(N + 1);
+    z.resize(N + 1);
     for (int j = 0; j <= N; ++j)
     {
         const double s = double(j)/N;
@@ -126,7 +128,6 @@ Eigen::VectorXd inclinedColumn::nodes() const
           : H*s;
     }
     z(N) = H;
-    return z;
 }
 
 
@@ -237,7 +238,7 @@ void inclinedColumn::solve(columnResult& r) const
     const double H = settings_.H;
     const double mu = mu_;
 
-    r.z = nodes();
+    nodes(r.z);
     r.Ci.resize(N + 1);
     r.P.resize(N + 1);
     r.mu1.resize(N + 1);
@@ -281,7 +282,7 @@ void inclinedColumn::solve(columnResult& r) const
         check(r.z(j), s);
     }
     // Both sides of every step inside the layer
-    for (double zb : concentration_.breakpoints(0, H))
+    for (double zb : steps_)
     {
         check(zb, at(zb, concentration_.valueBelow(zb)));
         check(zb, at(zb, concentration_.valueAbove(zb)));
@@ -310,11 +311,8 @@ void inclinedColumn::solve(columnResult& r) const
     if (settings_.lambda > 0)
     {
         // NGF: solve (1/xi^2) G - G'' = (1/xi^2) G_loc
-        tridiagonalSystem sys;
-        assemble(r.z, sys);
-        Eigen::VectorXd x;
-        solveTridiagonal(sys, x);
-        r.G.tail(N) = x;
+        assemble(r.z, r.system);
+        solveTridiagonal(r.system, r.G.tail(N));
         r.G(0) = 0;
         for (int j = 0; j < N; ++j)
         {

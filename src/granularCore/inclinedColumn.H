@@ -74,6 +74,21 @@ struct columnSettings
 };
 
 
+//- Coefficients of the tridiagonal system for G at nodes 1..N
+struct tridiagonalSystem
+{
+    Eigen::VectorXd lower, diag, upper, rhs;   // lower(0), upper(N-1) unused
+
+    //- Scratch of the elimination, kept to avoid allocation on repeat solves
+    Eigen::VectorXd scratchC, scratchD;
+};
+
+//- Solve a tridiagonal system in O(N) (Thomas algorithm; the NGF matrix is
+//  a symmetric M-matrix, so no pivoting is needed). x may be a segment of a
+//  larger vector.
+void solveTridiagonal(tridiagonalSystem& s, Eigen::Ref<Eigen::VectorXd> x);
+
+
 enum class columnStatus { flowing, staticLayer, noSteadyState };
 
 
@@ -89,18 +104,13 @@ struct columnResult
 
     //- Node values, base (index 0) to free surface (index N)
     Eigen::VectorXd z, Ci, P, mu1, mu2, G, gammaDot, I, u;
+
+    //- Workspace of the NGF solve (reused: a repeated solve of the same
+    //  size allocates nothing)
+    tridiagonalSystem system;
 };
 
 
-//- Coefficients of the tridiagonal system for G at nodes 1..N
-struct tridiagonalSystem
-{
-    Eigen::VectorXd lower, diag, upper, rhs;   // lower(0), upper(N-1) unused
-};
-
-//- Solve a tridiagonal system in O(N) (Thomas algorithm; the NGF matrix is
-//  a symmetric M-matrix, so no pivoting is needed)
-void solveTridiagonal(const tridiagonalSystem& s, Eigen::VectorXd& x);
 
 
 class inclinedColumn
@@ -143,7 +153,14 @@ public:
     const columnSettings& settings() const noexcept { return settings_; }
 
     //- Node heights of the mesh
-    Eigen::VectorXd nodes() const;
+    void nodes(Eigen::VectorXd& z) const;
+
+    Eigen::VectorXd nodes() const
+    {
+        Eigen::VectorXd z;
+        nodes(z);
+        return z;
+    }
 
     //- Assemble the NGF system (exposed for verification)
     void assemble(const Eigen::VectorXd& z, tridiagonalSystem& sys) const;

@@ -238,7 +238,7 @@ TEST(tridiagonal, directSolveMatchesSparseLU)
     Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
     const Eigen::VectorXd ref = lu.solve(sys.rhs);
 
-    Eigen::VectorXd x;
+    Eigen::VectorXd x(n);
     solveTridiagonal(sys, x);
     EXPECT_LT((x - ref).lpNorm<Eigen::Infinity>(), 1e-12*ref.lpNorm<Eigen::Infinity>());
     // Symmetric M-matrix: off-diagonals non-positive, lower(i) = upper(i-1)
