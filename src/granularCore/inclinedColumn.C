@@ -267,19 +267,45 @@ void inclinedColumn::solve(columnResult& r) const
         }
     };
 
-    // Node values (C_i from above, except at the surface)
-    for (int j = 0; j <= N; ++j)
+    // Node values (C_i from above, except at the surface), from the free
+    // surface down so that the lithostatic pressure accumulates cell by
+    // cell; the mixture law is re-evaluated only where C_i changes
+    const bool lithostatic =
+        settings_.pressure == columnSettings::pressureModel::lithostatic;
+    double lastCi = -1;
+    muILaw law;
+    for (int j = N; j >= 0; --j)
     {
+        const double zj = r.z(j);
         const double Ci =
             j < N
-          ? concentration_.valueAbove(r.z(j))
+          ? concentration_.valueAbove(zj)
           : concentration_.valueBelow(H);
-        const pointState s = at(r.z(j), Ci);
+        if (Ci != lastCi)
+        {
+            lastCi = Ci;
+            law = mixture_.law(Ci);
+        }
         r.Ci(j) = Ci;
-        r.P(j) = s.P;
-        r.mu1(j) = s.law.mu1;
-        r.mu2(j) = s.law.mu2;
-        check(r.z(j), s);
+        r.mu1(j) = law.mu1;
+        r.mu2(j) = law.mu2;
+        if (lithostatic)
+        {
+            r.P(j) = j == N ? 0 : r.P(j+1) + pg_*weight(zj, r.z(j+1));
+        }
+        else
+        {
+            r.P(j) = pg_*mixture_.density(Ci)*(H - zj);
+        }
+        if (mu > law.mu1)
+        {
+            flowingSomewhere = true;
+        }
+        if (mu >= law.mu2)
+        {
+            accelerating = true;
+            zAccel = zj;
+        }
     }
     // Both sides of every step inside the layer
     for (double zb : steps_)

@@ -1,0 +1,203 @@
+#!/usr/bin/python3
+"""ngfColumn against scipy's solve_bvp (the paper's method), side by side.
+
+Run through ./run (which sources etc/bashrc). For each case: a converged
+reference (ngfColumn, N = 32000), then ngfColumn at N = 400 and 4000 timed
+in-process (-benchmark: median of many solves) and as a whole process
+(hyperfine), and solve_bvp over a range of tolerances, each timed (median of
+repeats) and scored by its max error in u against the reference. The speed
+ratio is taken at matched accuracy: the loosest solve_bvp tolerance whose
+error is no larger than ngfColumn's at N = 400.
+"""
+import argparse
+import csv
+import json
+import os
+import platform
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import warnings
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from solveBvp import Column  # noqa: E402
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+TUTORIAL = os.path.join(ROOT, "tutorials", "ngfColumn", "segregatedCreep")
+
+ROCK_ROCK = (0.38, 0.74, 0.412)   # Table 1, gravity-driven, mu_con 0.6
+ICE_ICE = (0.144, 0.44, 0.147)    # mu_con 0.01
+
+CASES = {
+    # name: (foamDictionary edits, Column arguments)
+    "segregatedCreep": (
+        [],
+        dict(theta_deg=16, H=0.1, rock=(0.005, 2500), ice=(0.0071429, 1000),
+             step=(0.05, 0.3, 0.95)),
+    ),
+    "wellMixed": (
+        [("constant/granularProperties", "species/ice/d", "0.005"),
+         ("system/ngfColumnDict", "theta", "20"),
+         ("system/ngfColumnDict", "concentration/type", "uniform"),
+         ("system/ngfColumnDict", "concentration/value", "0.5")],
+        dict(theta_deg=20, H=0.1, rock=(0.005, 2500), ice=(0.005, 1000), Ci=0.5),
+    ),
+}
+
+
+def sh(cmd, **kw):
+    return subprocess.run(cmd, check=True, capture_output=True, text=True, **kw).stdout
+
+
+def make_case(tmp, name, edits):
+    dst = os.path.join(tmp, name)
+    shutil.copytree(TUTORIAL, dst, ignore=shutil.ignore_patterns("postProcessing", "log.*", "*.png"))
+    for f, key, value in edits:
+        sh(["foamDictionary", "-entry", key, "-set", value, os.path.join(dst, f)])
+    return dst
+
+
+def read_profile(case, sub="postProcessing/ngfColumn"):
+    path = os.path.join(case, sub, "profile.csv")
+    rows = [r for r in open(path) if not r.startswith("#")]
+    t = list(csv.DictReader(rows))
+    return np.array([float(r["z"]) for r in t]), np.array([float(r["u"]) for r in t])
+
+
+def max_error(z, u, zref, uref):
+    return float(np.max(np.abs(u - np.interp(z, zref, uref)))/uref[-1])
+
+
+def ngf_inprocess(case, N, repeats):
+    out = sh(["ngfColumn", "-case", case, "-nCells", str(N), "-benchmark", str(repeats),
+              "-noWrite", "-quiet"])
+    return float(re.search(r"Solve time: ([0-9.eE+-]+) us", out).group(1))*1e-6
+
+
+def ngf_process(case, N, runs):
+    if not shutil.which("hyperfine"):
+        return None
+    js = os.path.join(case, f"hyperfine{N}.json")
+    sh(["hyperfine", "--runs", str(runs), "--warmup", "3", "-N", "--export-json", js,
+        f"ngfColumn -case {case} -nCells {N} -noWrite -quiet"])
+    return json.load(open(js))["results"][0]["median"]
+
+
+def bvp_study(col, zref, uref, tols, repeats, target):
+    """solve_bvp from loose to tight tolerance, until one tolerance beyond
+    the first that matches the target error (or the list ends)."""
+    rows = []
+    matched = False
+    for tol in tols:
+        if matched:
+            break
+        times, sol = [], None
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            for _ in range(repeats):
+                t0 = time.perf_counter()
+                sol = col.solve(tol)
+                times.append(time.perf_counter() - t0)
+        row = {"tol": tol, "time_s": statistics.median(times), "status": int(sol.status),
+               "message": sol.message, "nodes": int(sol.x.size)}
+        if sol.success:
+            row["error"] = max_error(zref, sol.sol(zref)[2], zref, uref)
+            matched = row["error"] <= target
+        rows.append(row)
+        print(f"    solve_bvp tol {tol:.0e}: {row['time_s']*1e3:9.2f} ms, "
+              f"{'error %.2e' % row['error'] if sol.success else 'FAILED: ' + sol.message}",
+              flush=True)
+    return rows
+
+
+def machine():
+    model = "unknown"
+    for line in sh(["lscpu"]).splitlines():
+        if line.startswith("Model name"):
+            model = line.split(":", 1)[1].strip()
+    return {"cpu": model, "cores": os.cpu_count(), "platform": platform.platform(),
+            "loadavg_at_start": os.getloadavg()}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="fewer repeats (a smoke run)")
+    args = ap.parse_args()
+    rep400, rep4000, runs, bvp_rep = (20000, 2000, 30, 5) if not args.quick else (500, 50, 3, 1)
+    tols = [1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
+
+    results = {"machine": machine(), "cases": {}}
+    print("machine:", results["machine"]["cpu"], flush=True)
+    tmp = tempfile.mkdtemp()
+    try:
+        for name, (edits, colargs) in CASES.items():
+            print(f"case {name}", flush=True)
+            case = make_case(tmp, name, edits)
+            sh(["ngfColumn", "-case", case, "-nCells", "32000", "-quiet"])
+            zref, uref = read_profile(case)
+            r = {"reference": "ngfColumn N = 32000", "ngfColumn": {}}
+            for N, rep in ((400, rep400), (4000, rep4000)):
+                sh(["ngfColumn", "-case", case, "-nCells", str(N), "-quiet",
+                    "-output", f"postProcessing/N{N}"])
+                z, u = read_profile(case, f"postProcessing/N{N}")
+                e = max_error(z, u, zref, uref)
+                t_in = ngf_inprocess(case, N, rep)
+                t_proc = ngf_process(case, N, runs)
+                r["ngfColumn"][N] = {"error": e, "solve_s": t_in, "process_s": t_proc,
+                                     "repeats": rep}
+                print(f"    ngfColumn N {N}: solve {t_in*1e6:.1f} us, process "
+                      f"{t_proc*1e3 if t_proc else float('nan'):.1f} ms, error {e:.2e}",
+                      flush=True)
+            col = Column(laws={"rr": ROCK_ROCK, "ii": ICE_ICE, "ri": ICE_ICE}, **colargs)
+            target = r["ngfColumn"][400]["error"]
+            r["solve_bvp"] = bvp_study(col, zref, uref, tols, bvp_rep, target)
+            ok = [b for b in r["solve_bvp"] if b.get("error") is not None and b["error"] <= target]
+            if ok:
+                m = ok[0]
+                r["matched"] = {"tol": m["tol"], "bvp_s": m["time_s"],
+                                "ratio_vs_solve": m["time_s"]/r["ngfColumn"][400]["solve_s"],
+                                "ratio_vs_process": (m["time_s"]/r["ngfColumn"][400]["process_s"]
+                                                     if r["ngfColumn"][400]["process_s"] else None)}
+            else:
+                r["matched"] = None
+            results["cases"][name] = r
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+    here = os.path.dirname(os.path.abspath(__file__))
+    if not args.quick:
+        json.dump(results, open(os.path.join(here, "results.json"), "w"), indent=1)
+    lines = [f"Machine: {results['machine']['cpu']}, {results['machine']['cores']} cores; "
+             f"load average at start {results['machine']['loadavg_at_start'][0]:.2f}", "",
+             "| case | solver | setting | max error of u / u_s | time |",
+             "|---|---|---|---|---|"]
+    for name, r in results["cases"].items():
+        for N, v in r["ngfColumn"].items():
+            proc = f", process {v['process_s']*1e3:.1f} ms" if v["process_s"] else ""
+            lines.append(f"| {name} | ngfColumn | N = {N} | {v['error']:.2e} | "
+                         f"solve {v['solve_s']*1e6:.1f} us{proc} |")
+        for b in r["solve_bvp"]:
+            err = f"{b['error']:.2e}" if "error" in b else f"failed ({b['message']})"
+            lines.append(f"| {name} | solve_bvp | tol = {b['tol']:.0e} | {err} | "
+                         f"{b['time_s']*1e3:.1f} ms |")
+        m = r["matched"]
+        if m:
+            lines.append(f"| {name} | **ratio** | solve_bvp tol {m['tol']:.0e} vs ngfColumn N = 400 | "
+                         f"matched | **{m['ratio_vs_solve']:.0f}x** (solve), "
+                         f"{m['ratio_vs_process']:.1f}x (whole process) |")
+        else:
+            lines.append(f"| {name} | ratio | no solve_bvp tolerance reached ngfColumn's N = 400 error | | |")
+    text = "\n".join(lines) + "\n"
+    print(text)
+    if not args.quick:
+        open(os.path.join(here, "results.md"), "w").write(text)
+
+
+if __name__ == "__main__":
+    main()
