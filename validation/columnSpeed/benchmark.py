@@ -104,6 +104,8 @@ def bvp_study(col, zref, uref, tols, repeats, target):
                 t0 = time.perf_counter()
                 sol = col.solve(tol)
                 times.append(time.perf_counter() - t0)
+                if not sol.success:
+                    break   # a failure is not repeated
         row = {"tol": tol, "time_s": statistics.median(times), "status": int(sol.status),
                "message": sol.message, "nodes": int(sol.x.size)}
         if sol.success:
