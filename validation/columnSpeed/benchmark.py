@@ -108,12 +108,14 @@ def bvp_study(col, zref, uref, tols, repeats, target):
                     break   # a failure is not repeated
         row = {"tol": tol, "time_s": statistics.median(times), "status": int(sol.status),
                "message": sol.message, "nodes": int(sol.x.size)}
-        if sol.success:
-            row["error"] = max_error(zref, sol.sol(zref)[2], zref, uref)
-            matched = row["error"] <= target
+        # scored even when solve_bvp reports failure (it stops at max_nodes
+        # on a C_i step while its profile is already accurate); only a
+        # converged solve counts for the matched-accuracy ratio
+        row["error"] = max_error(zref, sol.sol(zref)[2], zref, uref)
+        matched = sol.success and row["error"] <= target
         rows.append(row)
         print(f"    solve_bvp tol {tol:.0e}: {row['time_s']*1e3:9.2f} ms, "
-              f"{'error %.2e' % row['error'] if sol.success else 'FAILED: ' + sol.message}",
+              f"error {row['error']:.2e}" + ("" if sol.success else " FAILED: " + sol.message),
               flush=True)
     return rows
 
@@ -159,7 +161,7 @@ def main():
             col = Column(laws={"rr": ROCK_ROCK, "ii": ICE_ICE, "ri": ICE_ICE}, **colargs)
             target = r["ngfColumn"][400]["error"]
             r["solve_bvp"] = bvp_study(col, zref, uref, tols, bvp_rep, target)
-            ok = [b for b in r["solve_bvp"] if b.get("error") is not None and b["error"] <= target]
+            ok = [b for b in r["solve_bvp"] if b["status"] == 0 and b["error"] <= target]
             if ok:
                 m = ok[0]
                 r["matched"] = {"tol": m["tol"], "bvp_s": m["time_s"],
@@ -185,7 +187,7 @@ def main():
             lines.append(f"| {name} | ngfColumn | N = {N} | {v['error']:.2e} | "
                          f"solve {v['solve_s']*1e6:.1f} us{proc} |")
         for b in r["solve_bvp"]:
-            err = f"{b['error']:.2e}" if "error" in b else f"failed ({b['message']})"
+            err = f"{b['error']:.2e}" + ("" if b["status"] == 0 else f" (failed: {b['message']})")
             lines.append(f"| {name} | solve_bvp | tol = {b['tol']:.0e} | {err} | "
                          f"{b['time_s']*1e3:.1f} ms |")
         m = r["matched"]

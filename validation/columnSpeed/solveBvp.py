@@ -70,7 +70,7 @@ class Column:
     def bc(ya, yb):
         return np.array([ya[0], yb[1], ya[2]])
 
-    def solve(self, tol, n0=50, max_nodes=50000):
+    def solve(self, tol, n0=50, max_nodes=10000):
         z = np.linspace(0, self.H, n0)
         y = np.zeros((3, n0))
         return solve_bvp(self.rhs, self.bc, z, y, tol=tol, max_nodes=max_nodes)
