@@ -2,6 +2,7 @@
 #include "fluidity.H"
 #include "inputError.H"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -71,24 +72,83 @@ inclinedColumn::inclinedColumn
 (
     const mixtureRheology& mixture,
     const concentrationProfile& concentration,
-    const columnSettings& settings
+    const columnSettings& settings,
+    const concentrationProfile* solidFraction
 )
 :
     mixture_(mixture),
     concentration_(concentration),
+    solidFraction_(solidFraction),
     settings_((settings.validate(), settings)),
     mu_(std::tan(settings_.theta)),
-    pg_(settings_.phi*settings_.g*std::cos(settings_.theta)),
+    pg_
+    (
+        (solidFraction ? 1 : settings_.phi)
+       *settings_.g*std::cos(settings_.theta)
+    ),
     steps_(concentration.breakpoints(0, settings_.H))
-{}
+{
+    if (solidFraction_)
+    {
+        const double lo = solidFraction_->minValue(0, settings_.H);
+        if (!(lo > 0))
+        {
+            throw inputError
+            (
+                "solidFraction",
+                "must be > 0 through the layer, got a minimum of "
+              + std::to_string(lo)
+            );
+        }
+    }
+}
 
 
 double inclinedColumn::weight(double a, double b) const
 {
     const double rhoR = mixture_.rock().rho;
     const double rhoI = mixture_.ice().rho;
-    // rho = rho_r + (rho_i - rho_r) C_i, integrated exactly over [a, b]
-    return rhoR*(b - a) + (rhoI - rhoR)*concentration_.integral(a, b);
+    if (!solidFraction_)
+    {
+        // rho = rho_r + (rho_i - rho_r) C_i, integrated exactly over [a, b]
+        return rhoR*(b - a) + (rhoI - rhoR)*concentration_.integral(a, b);
+    }
+
+    // phi rho with both profiles piecewise linear: on each piece between
+    // the breakpoints of either the product is quadratic, which Simpson's
+    // rule integrates exactly (one-sided values at the piece ends)
+    std::vector<double> ends = concentration_.breakpoints(a, b);
+    const std::vector<double> phiEnds = solidFraction_->breakpoints(a, b);
+    ends.insert(ends.end(), phiEnds.begin(), phiEnds.end());
+    ends.push_back(b);
+    std::sort(ends.begin(), ends.end());
+
+    auto phiRho = [&](double phi, double Ci)
+    {
+        return phi*(rhoR + (rhoI - rhoR)*Ci);
+    };
+    double sum = 0, p = a;
+    for (const double q : ends)
+    {
+        if (q > p)
+        {
+            const double m = 0.5*(p + q);
+            sum += (q - p)/6*
+            (
+                phiRho
+                (
+                    solidFraction_->valueAbove(p), concentration_.valueAbove(p)
+                )
+              + 4*phiRho(solidFraction_->value(m), concentration_.value(m))
+              + phiRho
+                (
+                    solidFraction_->valueBelow(q), concentration_.valueBelow(q)
+                )
+            );
+            p = q;
+        }
+    }
+    return sum;
 }
 
 
@@ -97,7 +157,7 @@ double inclinedColumn::pressure(double z, double rho) const
     const double P =
         settings_.pressure == columnSettings::pressureModel::lithostatic
       ? pg_*weight(z, settings_.H)
-      : pg_*rho*(settings_.H - z);
+      : pg_*solidFraction(z)*rho*(settings_.H - z);
     return P > 0 ? P : 0;    // round-off at the free surface
 }
 
@@ -194,8 +254,8 @@ void inclinedColumn::assemble
             }
             else
             {
-                Pp = pg_*rho*(settings_.H - p);
-                Pq = pg_*rho*(settings_.H - q);
+                Pp = pg_*solidFraction(p)*rho*(settings_.H - p);
+                Pq = pg_*solidFraction(q)*rho*(settings_.H - q);
             }
             const double a = std::sqrt(Pp), b = std::sqrt(Pq);
             const double meanSqrtP =
@@ -295,7 +355,7 @@ void inclinedColumn::solve(columnResult& r) const
         }
         else
         {
-            r.P(j) = pg_*mixture_.density(Ci)*(H - zj);
+            r.P(j) = pg_*solidFraction(zj)*mixture_.density(Ci)*(H - zj);
         }
         if (mu > law.mu1)
         {

@@ -12,6 +12,10 @@ Description
       - pressure, either lithostatic,
             P(z) = phi g cos(theta) int_z^H rho(C_i(z')) dz',
         or the paper's simplification P = rho(C_i(z)) phi g cos(theta) (H - z);
+        phi is the constant settings.phi, or optionally a profile phi(z)
+        (for instance measured in DEM), then inside the integral:
+            P(z) = g cos(theta) int_z^H phi(z') rho(C_i(z')) dz'
+        (localDensity: P = phi(z) rho(C_i(z)) g cos(theta) (H - z));
       - local model (lambda = 0): G = G_loc of Eq. 8 pointwise;
       - NGF model (lambda > 0): the bounded form of Eqs. 7 and 9,
             (1/xi^2) G - G'' = (1/xi^2) G_loc,   1/xi^2 = |mu - mu1bar|/(lambda d)^2,
@@ -117,9 +121,14 @@ class inclinedColumn
 {
     const mixtureRheology& mixture_;
     const concentrationProfile& concentration_;
+
+    //- Solid fraction profile phi(z), or null for the constant settings.phi
+    const concentrationProfile* solidFraction_;
+
     columnSettings settings_;
 
-    //- mu = tan(theta) and phi g cos(theta)
+    //- mu = tan(theta) and phi g cos(theta) (g cos(theta) with a phi(z)
+    //  profile, whose phi is then inside weight())
     double mu_, pg_;
 
     //- Concentration steps strictly inside the layer, ascending
@@ -138,16 +147,28 @@ class inclinedColumn
     //  pressure model only)
     double pressure(double z, double rho) const;
 
-    //- Integral of the grain density rho over [a, b]
+    //- Integral of the grain density rho over [a, b] (of phi rho with a
+    //  solid fraction profile: exact for the piecewise-linear profiles)
     double weight(double a, double b) const;
+
+    //- phi(z) of the profile, or 1 when phi is the constant in pg_
+    double solidFraction(double z) const
+    {
+        return solidFraction_ ? solidFraction_->value(z) : 1;
+    }
 
 public:
 
+    //- Construct. mixture, concentration and (when given) solidFraction
+    //  are referenced, not copied: they must outlive the column.
+    //  solidFraction (optional) replaces settings.phi by a profile phi(z),
+    //  which must be > 0 over [0, H] (inputError "solidFraction").
     inclinedColumn
     (
         const mixtureRheology& mixture,
         const concentrationProfile& concentration,
-        const columnSettings& settings
+        const columnSettings& settings,
+        const concentrationProfile* solidFraction = nullptr
     );
 
     const columnSettings& settings() const noexcept { return settings_; }

@@ -50,6 +50,10 @@ mixtureRheology mixtureRheology::oneSpecies
 
 muILaw mixtureRheology::law(double Ci) const noexcept
 {
+    if (weighting_ == weighting::concentration)
+    {
+        return weightedSum(Ci, iceIce_, 1 - Ci, rockRock_, 0, rockIce_);
+    }
     const contactProbability p = probabilities(Ci);
     return weightedSum(p.pii, iceIce_, p.prr, rockRock_, p.pri, rockIce_);
 }

@@ -19,6 +19,12 @@ Description
     A one-species material is the special case of a mixture whose both
     species and all three contact laws are the same; oneSpecies() builds it.
 
+    For comparison with the older rock-ice models (one species whose
+    coefficients are the concentration-weighted sums of the single-phase
+    ones, e.g. Pudasaini & Krautblatter 2014) the weights can be switched
+    to the concentrations: mu1 = C_i mu1_i + C_r mu1_r (likewise mu2, I0);
+    the rock-ice law is then unused.
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef granularCore_mixtureRheology_H
@@ -45,8 +51,20 @@ struct species
 
 class mixtureRheology
 {
+public:
+
+    //- Weights of the contact laws in the mixture law
+    enum class weighting
+    {
+        contactProbability,     //!< Eq. 2 with Eqs. 3-5 (the default)
+        concentration           //!< C_i law_ii + C_r law_rr
+    };
+
+private:
+
     species rock_, ice_;
     muILaw rockRock_, iceIce_, rockIce_;
+    weighting weighting_ = weighting::contactProbability;
 
 public:
 
@@ -99,8 +117,12 @@ public:
         return contactProbability::compute(Ci, rock_.d, ice_.d);
     }
 
-    //- Mixture mu(I) coefficients, Eq. 2
+    //- Mixture mu(I) coefficients: Eq. 2 (or the concentration-weighted
+    //  sum, see weighting)
     muILaw law(double Ci) const noexcept;
+
+    weighting weights() const noexcept { return weighting_; }
+    void setWeights(weighting w) noexcept { weighting_ = w; }
 
     //- Throw inputError("Ci", ...) unless 0 <= Ci <= 1
     static void validateConcentration(double Ci, const std::string& key = "Ci");

@@ -320,3 +320,151 @@ TEST(concentrationProfile, exactIntegralsAndOneSidedValues)
     EXPECT_THROW(concentrationProfile::table({0.0, 0.1}, {0.1, NAN}), inputError);
     EXPECT_THROW(concentrationProfile::uniform(1.01), inputError);
 }
+
+
+// Validation options (validation/profiles, validation/accuracyCost):
+// concentration-weighted mixture coefficients and a solid fraction profile
+
+TEST(mixtureWeights, concentrationWeightingIsTheConcentrationSumOfTheSinglePhaseLaws)
+{
+    const muILaw ri = table1("gravityDriven", 0.1);
+    mixtureRheology m({0.01, 2500}, {0.005, 1000}, rockLaw, iceLaw, ri);   // R = 2
+    EXPECT_EQ(m.weights(), mixtureRheology::weighting::contactProbability);
+    const muILaw cp = m.law(0.3);
+    m.setWeights(mixtureRheology::weighting::concentration);
+    for (double Ci : {0.0, 0.3, 0.5, 1.0})
+    {
+        const muILaw l = m.law(Ci);
+        EXPECT_NEAR(l.mu1, Ci*iceLaw.mu1 + (1 - Ci)*rockLaw.mu1, 1e-15);
+        EXPECT_NEAR(l.mu2, Ci*iceLaw.mu2 + (1 - Ci)*rockLaw.mu2, 1e-15);
+        EXPECT_NEAR(l.I0, Ci*iceLaw.I0 + (1 - Ci)*rockLaw.I0, 1e-15);
+    }
+    // Not the contact-probability law (R = 2: ice is small, p_i > C_i)
+    EXPECT_GT(std::abs(m.law(0.3).mu1 - cp.mu1), 0.01);
+
+    // Cross-check with Eqs. 3-5: for R = 1, p_k = C_k, so a rock-ice law
+    // equal to the mean of the two single-phase laws makes Eq. 2 the
+    // concentration-weighted sum
+    const muILaw mean = weightedSum(0.5, rockLaw, 0.5, iceLaw, 0, iceLaw);
+    const mixtureRheology eq({0.005, 2500}, {0.005, 1000}, rockLaw, iceLaw, mean);
+    mixtureRheology cw = eq;
+    cw.setWeights(mixtureRheology::weighting::concentration);
+    for (double Ci : {0.1, 0.45, 0.9})
+    {
+        EXPECT_NEAR(eq.law(Ci).mu1, cw.law(Ci).mu1, 1e-14);
+        EXPECT_NEAR(eq.law(Ci).I0, cw.law(Ci).I0, 1e-14);
+    }
+}
+
+
+TEST(solidFraction, uniformProfileEqualsTheConstantPhi)
+{
+    const creepCase c;
+    const concentrationProfile phi = concentrationProfile::uniform(0.6);
+    for (double lambda : {0.0, 0.4})
+    {
+        columnSettings s;
+        s.theta = 16*deg;
+        s.H = 0.1;
+        s.lambda = lambda;
+        s.nCells = 200;
+        const columnResult a = inclinedColumn(c.mixture, c.C, s).solve();
+        const columnResult b = inclinedColumn(c.mixture, c.C, s, &phi).solve();
+        ASSERT_EQ(b.status, columnStatus::flowing) << b.message;
+        EXPECT_LT((a.u - b.u).lpNorm<Eigen::Infinity>(), 1e-12*a.u.maxCoeff());
+        EXPECT_LT((a.P - b.P).lpNorm<Eigen::Infinity>(), 1e-12*a.P.maxCoeff());
+    }
+}
+
+
+TEST(solidFraction, linearProfileGivesTheExactPressureAndLocalVelocity)
+{
+    // One species (rock), phi(z) = 0.5 + z (z in m): P = rho g cos(theta)
+    // (0.5 (H - z) + (H^2 - z^2)/2) exactly; the local velocity
+    // u = mu int_0^z G_loc is checked against a fine quadrature
+    const mixtureRheology rock = mixtureRheology::oneSpecies({0.005, 2500}, rockLaw);
+    const concentrationProfile C = concentrationProfile::uniform(0);
+    const concentrationProfile phi =
+        concentrationProfile::table({0.0, 0.1}, {0.5, 0.6});
+    columnSettings s;
+    s.theta = 25*deg;
+    s.H = 0.1;
+    s.lambda = 0;
+    s.nCells = 400;
+    s.grading = columnSettings::meshGrading::surface;
+    const columnResult r = inclinedColumn(rock, C, s, &phi).solve();
+    ASSERT_EQ(r.status, columnStatus::flowing) << r.message;
+
+    const double H = 0.1, rg = 2500*9.81*std::cos(s.theta), mu = std::tan(s.theta);
+    auto P = [&](double z) { return rg*(0.5*(H - z) + 0.5*(H*H - z*z)); };
+    for (Eigen::Index j = 0; j < r.z.size(); ++j)
+    {
+        EXPECT_NEAR(r.P(j), P(r.z(j)), 1e-10*P(0));
+    }
+    // G_loc = sqrt(P/rho) I0 (mu - mu1)/(mu d (mu2 - mu)): the velocity by
+    // Simpson's rule on 2e5 intervals
+    const double c =
+        rockLaw.I0*(mu - rockLaw.mu1)/(mu*0.005*(rockLaw.mu2 - mu))/std::sqrt(2500.0);
+    const int n = 200000;
+    double sum = 0;
+    for (int k = 0; k <= n; ++k)
+    {
+        const double z = H*k/n;
+        const double w = (k == 0 || k == n) ? 1 : (k % 2 ? 4 : 2);
+        sum += w*std::sqrt(std::max(P(z), 0.0));
+    }
+    const double uSurface = mu*c*sum*H/(3*n);
+    EXPECT_NEAR(r.u(s.nCells), uSurface, 2e-4*uSurface);
+    // and lower than with phi = 0.6 everywhere (less weight above)
+    const columnResult r6 = inclinedColumn(rock, C, s).solve();
+    EXPECT_LT(r.u(s.nCells), r6.u(s.nCells));
+}
+
+
+TEST(solidFraction, stepConcentrationAndProfilePressureMatchesQuadrature)
+{
+    // Mixture with a C_i step and phi(z) with a kink: the lithostatic
+    // pressure integrates phi rho exactly across both
+    const creepCase c;
+    const concentrationProfile phi =
+        concentrationProfile::table({0.0, 0.03, 0.1}, {0.5, 0.58, 0.55});
+    columnSettings s;
+    s.theta = 16*deg;
+    s.H = 0.1;
+    s.nCells = 50;
+    const columnResult r = inclinedColumn(c.mixture, c.C, s, &phi).solve();
+    ASSERT_EQ(r.status, columnStatus::flowing) << r.message;
+    const double gc = 9.81*std::cos(s.theta);
+    for (Eigen::Index j = 0; j < r.z.size(); j += 5)
+    {
+        // midpoint rule on a fine grid, split at the kink and the step
+        double sum = 0;
+        const double ends[] = {0.03, 0.05, 0.1};
+        double a = r.z(j);
+        for (const double b : ends)
+        {
+            if (b <= a) continue;
+            const int n = 20000;
+            const double h = (b - a)/n;
+            for (int k = 0; k < n; ++k)
+            {
+                const double z = a + (k + 0.5)*h;
+                sum += phi.value(z)*c.mixture.density(c.C.value(z))*h;
+            }
+            a = b;
+        }
+        EXPECT_NEAR(r.P(j), gc*sum, 1e-8*gc*sum + 1e-9);
+    }
+
+    // phi <= 0 somewhere is rejected by name
+    const concentrationProfile bad = concentrationProfile::table({0.0, 0.1}, {0.0, 0.6});
+    try
+    {
+        inclinedColumn(c.mixture, c.C, s, &bad);
+        FAIL() << "no error for phi = 0";
+    }
+    catch (const inputError& e)
+    {
+        EXPECT_EQ(e.key(), "solidFraction");
+    }
+}

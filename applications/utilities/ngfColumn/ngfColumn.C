@@ -39,6 +39,15 @@ Description
         // file  "constant/CiProfile";  // table: rows 'z C_i'
         // normalised false;            // table z given as z/H
     }
+    // Optional, for validation studies (defaults: off):
+    // solidFraction { type table; file "constant/phiProfile"; normalised true; }
+    //                          // phi(z) (uniform | step | table, as
+    //                          // concentration) in the pressure, replacing
+    //                          // granularProperties' phi
+    // mixtureWeights concentration;  // contactProbability (Eqs. 2-5) |
+    //                          // concentration: C_i law_ii + C_r law_rr
+    //                          // (one species with concentration-weighted
+    //                          // coefficients, as older rock-ice models)
     \endverbatim
 
 Usage
@@ -63,6 +72,7 @@ Usage
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <memory>
 #include <sstream>
 
 using namespace Foam;
@@ -159,24 +169,21 @@ granularCore::concentrationProfile readTable
 }
 
 
-granularCore::concentrationProfile readConcentration
+const Enum<granularCore::mixtureRheology::weighting> weightNames
+({
+    { granularCore::mixtureRheology::weighting::contactProbability, "contactProbability" },
+    { granularCore::mixtureRheology::weighting::concentration, "concentration" },
+});
+
+
+//- A profile in [0, 1] from a subdictionary: uniform | step | table
+granularCore::concentrationProfile readProfile
 (
-    const dictionary& columnDict,
-    const granularProperties& props,
+    const dictionary& dict,
     const fileName& caseDir,
     double H
 )
 {
-    if (!props.isMixture())
-    {
-        // One species: C_i is 0 (rock) or 1 (ice); no entry needed
-        return granularCore::concentrationProfile::uniform
-        (
-            props.oneSpeciesConcentration()
-        );
-    }
-
-    const dictionary& dict = columnDict.subDict("concentration");
     const word type = dict.get<word>("type");
     const auto fraction = scalarMinMax(0, 1);
 
@@ -215,6 +222,26 @@ granularCore::concentrationProfile readConcentration
         << nl << "    valid: uniform, step, table" << nl
         << exit(FatalIOError);
     return granularCore::concentrationProfile::uniform(0);
+}
+
+
+granularCore::concentrationProfile readConcentration
+(
+    const dictionary& columnDict,
+    const granularProperties& props,
+    const fileName& caseDir,
+    double H
+)
+{
+    if (!props.isMixture())
+    {
+        // One species: C_i is 0 (rock) or 1 (ice); no entry needed
+        return granularCore::concentrationProfile::uniform
+        (
+            props.oneSpeciesConcentration()
+        );
+    }
+    return readProfile(columnDict.subDict("concentration"), caseDir, H);
 }
 
 
@@ -326,9 +353,27 @@ int main(int argc, char *argv[])
     const granularCore::concentrationProfile C =
         readConcentration(columnDict, props, caseDir, s.H);
 
+    // Optional study settings: phi(z) in the pressure, mixture weights
+    std::unique_ptr<granularCore::concentrationProfile> phiProfile;
+    if (columnDict.found("solidFraction"))
+    {
+        phiProfile.reset
+        (
+            new granularCore::concentrationProfile
+            (
+                readProfile(columnDict.subDict("solidFraction"), caseDir, s.H)
+            )
+        );
+    }
+    granularCore::mixtureRheology mixture(props.mixtureRheology());
+    mixture.setWeights
+    (
+        weightNames.getOrDefault("mixtureWeights", columnDict, mixture.weights())
+    );
+
     const granularCore::inclinedColumn column = checkedInput(columnDict, [&]
     {
-        return granularCore::inclinedColumn(props.mixtureRheology(), C, s);
+        return granularCore::inclinedColumn(mixture, C, s, phiProfile.get());
     });
 
     // Solve (timed in-process; -benchmark repeats the solve)
@@ -350,7 +395,9 @@ int main(int argc, char *argv[])
     {
         props.writeSummary(Info);
         Info<< "Column: theta = " << s.theta*180/M_PI << " deg, H = " << s.H
-            << " m, phi = " << s.phi << ", " << s.nCells << " cells ("
+            << " m, phi = "
+            << (phiProfile ? std::string("profile (solidFraction)") : str(s.phi)).c_str()
+            << ", " << s.nCells << " cells ("
             << meshNames[s.grading] << "), pressure "
             << pressureNames[s.pressure] << nl;
     }
@@ -408,7 +455,8 @@ int main(int argc, char *argv[])
             {"theta_deg", str(s.theta*180/M_PI)},
             {"H", str(s.H)},
             {"g", str(s.g)},
-            {"phi", str(s.phi)},
+            {"phi", phiProfile ? std::string("solidFraction profile") : str(s.phi)},
+            {"mixtureWeights", weightNames[mixture.weights()]},
             {"nCells", std::to_string(s.nCells)},
             {"mesh", meshNames[s.grading]},
             {"pressure", pressureNames[s.pressure]},
