@@ -120,6 +120,17 @@ def bvp_study(col, zref, uref, tols, repeats, target):
     return rows
 
 
+def snapshot_build(tmp):
+    """Run a private copy of ngfColumn and the project's libraries, so that a
+    rebuild while the benchmark runs can neither crash nor change it."""
+    bindir, libdir = os.path.join(tmp, "bin"), os.path.join(tmp, "lib")
+    os.makedirs(bindir)
+    shutil.copy2(shutil.which("ngfColumn"), bindir)
+    shutil.copytree(os.environ["FOAM_USER_LIBBIN"], libdir)
+    os.environ["PATH"] = bindir + os.pathsep + os.environ["PATH"]
+    os.environ["LD_LIBRARY_PATH"] = libdir + os.pathsep + os.environ.get("LD_LIBRARY_PATH", "")
+
+
 def machine():
     model = "unknown"
     for line in sh(["lscpu"]).splitlines():
@@ -139,6 +150,7 @@ def main():
     results = {"machine": machine(), "cases": {}}
     print("machine:", results["machine"]["cpu"], flush=True)
     tmp = tempfile.mkdtemp()
+    snapshot_build(tmp)
     try:
         for name, (edits, colargs) in CASES.items():
             print(f"case {name}", flush=True)

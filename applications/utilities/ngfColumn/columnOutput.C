@@ -10,6 +10,25 @@
 namespace ngfColumn
 {
 
+namespace
+{
+
+//- Rename a complete temporary file to its final name (removing it on
+//  failure), so that readers never see a half-written file
+bool moveIntoPlace(const std::string& tmp, const std::string& path, std::string& error)
+{
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    {
+        error = "cannot rename " + tmp + " to " + path;
+        std::remove(tmp.c_str());
+        return false;
+    }
+    return true;
+}
+
+} // End anonymous namespace
+
+
 profileTable::profileTable
 (
     const granularCore::columnResult& r,
@@ -74,13 +93,7 @@ bool writeCSV
             return false;
         }
     }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    {
-        error = "cannot rename " + tmp + " to " + path;
-        std::remove(tmp.c_str());
-        return false;
-    }
-    return true;
+    return moveIntoPlace(tmp, path, error);
 }
 
 
@@ -153,13 +166,7 @@ bool writeHDF5
         std::remove(tmp.c_str());
         return false;
     }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    {
-        error = "cannot rename " + tmp + " to " + path;
-        std::remove(tmp.c_str());
-        return false;
-    }
-    return true;
+    return moveIntoPlace(tmp, path, error);
 }
 
 } // End namespace ngfColumn
