@@ -85,10 +85,12 @@ struct Atom {
     double v[3];
     double r;
     double m;
+    double s[6];  // per-atom virial of stress/atom (xx yy zz xy xz yz, stress*volume), if dumped
 };
 
 struct AtomFrame {
     long step = 0;
+    bool hasVirial = false;  // the frame carries c_sa[1..6]
     double lo[3] = {0, 0, 0};
     double hi[3] = {0, 0, 0};
     std::vector<Atom> atoms;
@@ -161,6 +163,18 @@ public:
                 if (cols[c] == need[k]) idx[k] = int(c);
             if (idx[k] < 0) f_.fail(std::string("atom dump lacks the column '") + need[k] + "'");
         }
+        // optional per-atom virial: c_sa[1] .. c_sa[6] (compute stress/atom)
+        int sidx[6];
+        int nS = 0;
+        for (int k = 0; k < 6; ++k) {
+            sidx[k] = -1;
+            std::string nm = "c_sa[" + std::to_string(k + 1) + "]";
+            for (size_t c = 0; c < cols.size(); ++c)
+                if (cols[c] == nm) sidx[k] = int(c);
+            nS += sidx[k] >= 0;
+        }
+        if (nS != 0 && nS != 6) f_.fail("atom dump has only some of the columns c_sa[1..6]");
+        fr.hasVirial = nS == 6;
         fr.atoms.resize(size_t(n));
         std::map<long, bool> seen;
         for (long i = 0; i < n; ++i) {
@@ -179,6 +193,7 @@ public:
                 a.x[d] = f_.num(w[size_t(idx[2 + d])], "position");
                 a.v[d] = f_.num(w[size_t(idx[5 + d])], "velocity");
             }
+            for (int k = 0; k < 6; ++k) a.s[k] = fr.hasVirial ? f_.num(w[size_t(sidx[k])], "c_sa") : 0.0;
             a.r = f_.num(w[size_t(idx[8])], "radius");
             a.m = f_.num(w[size_t(idx[9])], "mass");
             if (!(a.r > 0) || !(a.m > 0)) f_.fail("radius and mass must be positive");

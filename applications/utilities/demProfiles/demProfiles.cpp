@@ -9,7 +9,9 @@
 // diameters (default 2) it computes, time-averaged over the dumped frames:
 // phi_k (partial sphere volumes in the slab), u_k, C_i, kinetic and contact
 // stress of each species, P = s_zz, tau = -s_xz (compressive-positive stress
-// s, so both are positive in a flow down +x), mu = tau/P, gammaDot = |du/dz|,
+// s, so both are positive in a flow down +x; the contact part from the
+// atoms' stress/atom columns, i.e. the forces the integrator applied, or with
+// --branch-stress from the contact dump), mu = tau/P, gammaDot = |du/dz|,
 // I = gammaDot d sqrt(rho/P) with the slab's mixture d and rho, and the
 // fractions of rock-rock, ice-ice and rock-ice contacts. It also writes the
 // centres of mass of each species against time and Delta COM / Delta COM_fin.
@@ -51,12 +53,14 @@ struct Options {
     double dS = -1;          // small diameter [m] (default: meta params.dS, else measured)
     int typeBase = 1, typeRock = 2, typeIce = 3, typeLid = 4;
     std::string command;
+    bool branchStress = false;  // contact stress from the contact dump even when stress/atom is there
 };
 
 [[noreturn]] void usage(const std::string& msg) {
     std::cerr << "demProfiles: " << msg << "\n"
               << "usage: demProfiles CASE_DIR [-o OUT.h5] [--slab N] [--dS D]\n"
               << "       demProfiles --atoms A.dump --contacts C.dump [--series S.tsv] [--meta M] -o OUT.h5\n"
+              << "       [--branch-stress]  (contact stress from the contact dump, not stress/atom)\n"
               << "       [--types BASE,ROCK,ICE[,LID]]  (atom types, default 1,2,3,4; base and lid are walls)\n";
     std::exit(2);
 }
@@ -73,7 +77,8 @@ struct Acc {
     std::array<std::vector<double>, 3> vol, mass;
     std::array<std::vector<std::array<double, 3>>, 3> volU, m1;
     std::array<std::vector<std::array<double, 6>>, 3> m2;    // xx yy zz xy xz yz
-    std::array<std::vector<std::array<double, 9>>, 3> con;   // f_i l_j, row-major
+    std::array<std::vector<std::array<double, 9>>, 3> con;   // f_i l_j, row-major (contact dump, branch-partitioned)
+    std::array<std::vector<std::array<double, 6>>, 3> vir;   // -stress/atom, partial-volume weighted
     // contacts by pair: 0 rr, 1 ii, 2 ri, 3 base-flow
     std::array<std::vector<double>, 4> ncon;
     size_t n = 0;
@@ -86,6 +91,7 @@ struct Acc {
             m1[k].resize(m, {0, 0, 0});
             m2[k].resize(m, {0, 0, 0, 0, 0, 0});
             con[k].resize(m, {0, 0, 0, 0, 0, 0, 0, 0, 0});
+            vir[k].resize(m, {0, 0, 0, 0, 0, 0});
         }
         for (auto& c : ncon) c.resize(m, 0.0);
         n = m;
@@ -206,11 +212,15 @@ int run(const Options& o) {
     std::vector<double> frameT, frameZR, frameZI;
     double baseTopSum = 0, baseTopCnt = 0;
     std::unordered_map<long, size_t> index;
+    bool useVirial = false;
 
     while (true) {
         bool ha = ar.next(af);
         bool hc = cr.next(cf);
         if (!ha && !hc) break;
+        if (ha && nFrames > 0 && af.hasVirial != useVirial && !o.branchStress)
+            throw InputError(ar.path() + ":" + std::to_string(ar.lineNo()) +
+                             ": frames differ in whether they carry c_sa[1..6]");
         if (ha != hc) {
             std::ostringstream os;
             os << (ha ? cr.path() : ar.path()) << ":" << (ha ? cr.lineNo() : ar.lineNo())
@@ -225,6 +235,7 @@ int run(const Options& o) {
             throw InputError(os.str());
         }
         if (nFrames == 0) {
+            useVirial = af.hasVirial && !o.branchStress;
             firstStep = af.step;
             Lx = af.hi[0] - af.lo[0];
             Ly = af.hi[1] - af.lo[1];
@@ -290,6 +301,8 @@ int run(const Options& o) {
                 q[3] += wm * a.v[0] * a.v[1];
                 q[4] += wm * a.v[0] * a.v[2];
                 q[5] += wm * a.v[1] * a.v[2];
+                // stress/atom is minus the virial: compressive-positive is -s
+                for (int c = 0; c < 6; ++c) acc.vir[size_t(k)][jj][size_t(c)] -= w * a.s[c];
             }
         }
         frameT.push_back(std::isnan(dt) ? double(af.step) : (af.step - step0) * dt);
@@ -348,7 +361,7 @@ int run(const Options& o) {
     }
     std::vector<double> z(n), zlo(n), zhi(n), phiK[3], uK[2], phi(n), Ci(n), u(n), P(n), tau(n), mu(n),
         gd(n), I(n), dmix(n), rhomix(n), Pkin(n), Pcon(n), tauKin(n), tauCon(n), fr[3], nc[4];
-    std::vector<double> sig[3], sigKin[3], sigCon[3], sigAll(n * 6);
+    std::vector<double> sig[3], sigKin[3], sigCon[3], sigAll(n * 6), sigBranch(n * 6), sigVir(n * 6);
     for (int k = 0; k < 3; ++k) {
         phiK[k].resize(n);
         sig[k].resize(n * 6);
@@ -372,9 +385,13 @@ int run(const Options& o) {
                 double m2 = acc.m2[kk][j][size_t(c)] / nf;
                 double m1a = acc.m1[kk][j][size_t(a)] / nf, m1b = acc.m1[kk][j][size_t(b)] / nf;
                 double kin = M > 0 ? (m2 - m1a * m1b / M) / VM : 0.0;
-                double cn = 0.5 * (acc.con[kk][j][size_t(3 * a + b)] + acc.con[kk][j][size_t(3 * b + a)]) / nf / VM;
+                double cb = 0.5 * (acc.con[kk][j][size_t(3 * a + b)] + acc.con[kk][j][size_t(3 * b + a)]) / nf / VM;
+                double cv = acc.vir[kk][j][size_t(c)] / nf / VM;
+                double cn = useVirial ? cv : cb;
                 sigKin[k][6 * j + size_t(c)] = kin;
                 sigCon[k][6 * j + size_t(c)] = cn;
+                sigBranch[6 * j + size_t(c)] += cb;
+                sigVir[6 * j + size_t(c)] += cv;
                 sig[k][6 * j + size_t(c)] = kin + cn;
                 sigAll[6 * j + size_t(c)] += kin + cn;
             }
@@ -483,6 +500,9 @@ int run(const Options& o) {
         w.strAttr(root, "demProfiles.atoms", o.atoms);
         w.strAttr(root, "demProfiles.contacts", o.contacts);
         w.numAttr(root, "demProfiles.n_frames", nf);
+        w.strAttr(root, "demProfiles.contact_stress_source",
+                  useVirial ? "stress/atom (per-atom virial of the applied forces, spread over slabs by partial volume)"
+                            : "contact dump (branch vectors spread over the slabs they cross)");
         w.numAttr(root, "demProfiles.first_step", double(firstStep));
         w.numAttr(root, "demProfiles.last_step", double(lastStep));
         w.numAttr(root, "demProfiles.t_first", frameT.front());
@@ -507,9 +527,14 @@ int run(const Options& o) {
         w.numAttr(root, "demProfiles.tan_theta", std::tan(thetaDeg * PI / 180.0));
         w.strAttr(root, "demProfiles.conventions",
                   "z from the floor (z=0) up, x down-slope; slabs of slab_thickness_m from z=0; "
-                  "stresses s are compressive-positive: s = (1/V)[sum_contacts f (x) l + sum m' v' (x) v'], "
-                  "f the contact force on atom 1, l = x1 - x2, each contact spread along its branch over the "
-                  "slabs it crosses and split half to the species of each atom; P = s_zz, tau = -s_xz; "
+                  "stresses s are compressive-positive, contact + kinetic; contact part (Eq. A6, per atom a of "
+                  "species k): by default minus LIGGGHTS' stress/atom (0.5 sum_b f_ab (x) (x_a - x_b), the forces "
+                  "the integrator applied) spread over slabs by the partial volume of each sphere; with "
+                  "--branch-stress (or without c_sa columns) from the contact dump, f on atom 1 and l = x1 - x2, "
+                  "each contact spread along its branch over the slabs it crosses and split half to the species "
+                  "of each atom (sigma_con_branch always holds this one; the contact dump's forces are "
+                  "re-evaluated at output time and over-state the shear stress of fast flows by up to ~8 %); "
+                  "kinetic part sum m' v' (x) v' / V; P = s_zz, tau = -s_xz; "
                   "kinetic part from velocity fluctuations about the time-averaged slab velocity of each "
                   "species; components stored as xx yy zz xy xz yz; u = volume-weighted mixture velocity; "
                   "d, rho of a slab = C_i-weighted mean of the species' mean diameter and density; "
@@ -542,6 +567,10 @@ int run(const Options& o) {
         w.mat(g, "sigma_rock", sig[0], 6, "rock partial stress xx yy zz xy xz yz [Pa]");
         w.mat(g, "sigma_ice", sig[1], 6, "ice partial stress xx yy zz xy xz yz [Pa]");
         w.mat(g, "sigma_base", sig[2], 6, "base share of the contact stress xx yy zz xy xz yz [Pa]");
+        w.mat(g, "sigma_con_virial", sigVir, 6,
+              "contact stress from stress/atom, partial-volume weighted, xx yy zz xy xz yz [Pa]");
+        w.mat(g, "sigma_con_branch", sigBranch, 6,
+              "contact stress from the contact dump, branch-partitioned, xx yy zz xy xz yz [Pa]");
         w.mat(g, "sigma_kin_rock", sigKin[0], 6, "rock kinetic stress [Pa]");
         w.mat(g, "sigma_kin_ice", sigKin[1], 6, "ice kinetic stress [Pa]");
         w.vec(g, "f_rr", fr[0], "fraction of rock-rock among flowing contacts (by contact point)");
@@ -609,6 +638,7 @@ int main(int argc, char** argv) {
         else if (a == "--series") o.series = val(i);
         else if (a == "--meta") o.meta = val(i);
         else if (a == "--slab") o.slab = numArg(val(i));
+        else if (a == "--branch-stress") o.branchStress = true;
         else if (a == "--dS") o.dS = numArg(val(i));
         else if (a == "--types") {
             std::string s = val(i);

@@ -9,7 +9,9 @@ its path.
 
 - a simple-cubic lattice at rest, slabs holding whole layers: phi = pi/6
   exactly, and with every vertical contact carrying the force F, P = F/d^2
-  exactly in the interior slabs (tau = 0);
+  exactly in the interior slabs (tau = 0), both from the per-atom virial
+  (stress/atom columns, the default) and from the contact dump
+  (--branch-stress);
 - the same lattice in uniform shear u = g z: u(z) at the slab centres and
   gammaDot = g exactly, kinetic stress xx = rho_s phi (g d/2)^2;
 - a known contact list over rock (type 2) and ice (type 3): exact fractions;
@@ -56,16 +58,35 @@ def aid(ix, jy, k):
     return 1 + ix + NX * (jy + NY * k)
 
 
-def write_atoms(path, frames, box=(NX * D, NY * D, 0.1), truncate_last=0, bad_line=None):
+def virial(atoms, contacts, box=(NX * D, NY * D)):
+    """LIGGGHTS stress/atom of a contact list: -0.5 sum_b l (x) f per atom (xx yy zz xy xz yz)."""
+    pos = {a[0]: np.array(a[2:5]) for a in atoms}
+    s = {a[0]: np.zeros(6) for a in atoms}
+    L = np.array(box)
+    for c in contacts:
+        l = pos[c[0]] - pos[c[1]]
+        l[:2] -= L * np.round(l[:2] / L)
+        f = np.array(c[3:6])
+        T = np.outer(f, l)
+        v = np.array([T[0, 0], T[1, 1], T[2, 2], T[0, 1], T[0, 2], T[1, 2]])
+        s[c[0]] -= 0.5 * v
+        s[c[1]] -= 0.5 * v
+    return s
+
+
+def write_atoms(path, frames, box=(NX * D, NY * D, 0.1), truncate_last=0, bad_line=None, contacts=None):
+    """frames: (step, atoms); contacts: the contact list of each frame, for the c_sa columns."""
     with open(path, "w") as f:
         for n, (step, atoms) in enumerate(frames):
+            vir = virial(atoms, contacts[n]) if contacts else {a[0]: np.zeros(6) for a in atoms}
             f.write("ITEM: TIMESTEP\n%d\nITEM: NUMBER OF ATOMS\n%d\n" % (step, len(atoms)))
             f.write("ITEM: BOX BOUNDS pp pp fm\n0 %g\n0 %g\n0 %g\n" % box)
             f.write("ITEM: ATOMS id type x y z vx vy vz radius mass c_sa[1] c_sa[2] c_sa[3] "
                     "c_sa[4] c_sa[5] c_sa[6]\n")
             rows = atoms[:len(atoms) - truncate_last] if n == len(frames) - 1 else atoms
             for a in rows:
-                f.write("%d %d %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g 0 0 0 0 0 0\n" % a)
+                f.write("%d %d %.10g %.10g %.10g %.10g %.10g %.10g %.10g %.10g" % a +
+                        " %.12g %.12g %.12g %.12g %.12g %.12g\n" % tuple(vir[a[0]]))
             if bad_line is not None and n == len(frames) - 1:
                 f.write(bad_line + "\n")
 
@@ -116,9 +137,16 @@ class DemProfilesTest(unittest.TestCase):
     def test_lattice_at_rest(self):
         F = 0.37
         at = lattice()
-        write_atoms(self.A, [(100, at), (200, at)])
-        write_contacts(self.C, [(100, vertical_contacts(F)), (200, vertical_contacts(F))])
-        with self.profiles() as f:
+        cs = vertical_contacts(F)
+        write_atoms(self.A, [(100, at), (200, at)], contacts=[cs, cs])
+        write_contacts(self.C, [(100, cs), (200, cs)])
+        self.check_lattice(F, self.profiles())
+        # the same from the contact dump (branch vectors)
+        os.remove(self.O)
+        self.check_lattice(F, self.profiles(["--branch-stress"]))
+
+    def check_lattice(self, F, f):
+        with f:
             p = f["profiles"]
             phi = p["phi"][:]
             nslab = NZ // 2
@@ -164,7 +192,7 @@ class DemProfilesTest(unittest.TestCase):
                                (ix + 1) * D, (jy + 0.5) * D, (k + 0.5) * D))
         # one contact across the periodic x boundary, rock-rock in layer 0
         cs.append((aid(0, 0, 0), aid(NX - 1, 0, 0), 1, 0.01, 0, 0, 0.0, 0.5 * D, 0.5 * D))
-        write_atoms(self.A, [(1, at)])
+        write_atoms(self.A, [(1, at)], contacts=[cs])
         write_contacts(self.C, [(1, cs)])
         with self.profiles() as f:
             p = f["profiles"]
