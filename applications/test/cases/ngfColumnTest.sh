@@ -9,8 +9,12 @@ src="$ROCKICE_PROJECT/tutorials/ngfColumn/segregatedCreep"
 
 # 1. The default rock-ice case
 c="$(copyCase "$src")"
-if out="$(ngfColumn -case "$c" 2>&1)"
+if out="$(ngfColumn -case "$c" -plot 2>&1)"
 then
+    if [ "$(head -c 4 "$c/postProcessing/ngfColumn/profile.png" | tail -c 3)" = "PNG" ]
+    then pass "tutorial case: -plot writes a PNG"
+    else fail "tutorial case: -plot wrote no PNG"
+    fi
     if "$py" - "$c/postProcessing/ngfColumn" <<'PY'
 import csv, sys, h5py, numpy as np
 d = sys.argv[1]

@@ -52,8 +52,8 @@ Description
 
 Usage
     ngfColumn [-case dir] [-dict file] [-nCells N] [-lambda value]
-              [-theta deg] [-output dir] [-noWrite] [-benchmark repeats]
-              [-quiet]
+              [-theta deg] [-output dir] [-noWrite] [-plot]
+              [-benchmark repeats] [-quiet]
 
 \*---------------------------------------------------------------------------*/
 
@@ -68,6 +68,7 @@ Usage
 #include "columnOutput.H"
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -318,6 +319,11 @@ int main(int argc, char *argv[])
         "Output folder, relative to the case (default: postProcessing/ngfColumn)"
     );
     argList::addBoolOption("quiet", "Print only the outcome line");
+    argList::addBoolOption
+    (
+        "plot",
+        "Also write profile.png (plotProfile.py with $ROCKICE_PYTHON)"
+    );
     argList::addOption("benchmark", "repeats", "Time the solve over repeats (median)");
 
     argList args(argc, argv, false, false, false);
@@ -477,6 +483,28 @@ int main(int argc, char *argv[])
                 FatalErrorInFunction << error.c_str() << nl << exit(FatalError);
             }
             Info<< "Wrote " << path.c_str() << nl;
+        }
+
+        if (args.found("plot"))
+        {
+            const std::string py = getEnv("ROCKICE_PYTHON").empty()
+              ? std::string("/usr/bin/python3") : std::string(getEnv("ROCKICE_PYTHON"));
+            const fileName script
+            (
+                getEnv("ROCKICE_PROJECT")/"applications/utilities/ngfColumn/plotProfile.py"
+            );
+            const std::string png = outDir/"profile.png";
+            const std::string cmd =
+                "'" + py + "' '" + std::string(script) + "' '" + png + "' '"
+              + std::string(outDir/"profile.csv") + ":ngfColumn' > /dev/null";
+            if (!isFile(script) || std::system(cmd.c_str()) != 0)
+            {
+                FatalErrorInFunction
+                    << "Plotting failed: " << cmd.c_str() << nl
+                    << "    (is ROCKICE_PROJECT set? source etc/bashrc)" << nl
+                    << exit(FatalError);
+            }
+            Info<< "Wrote " << png.c_str() << nl;
         }
     }
 
