@@ -5,6 +5,7 @@
 
 #include "mixtureRheology.H"
 #include "fluidity.H"
+#include "granularViscosity.H"
 #include "inputError.H"
 
 #include <gtest/gtest.h>
@@ -297,4 +298,97 @@ TEST(bagnoldProfile, matchesItsDefinition)
         (b.velocity(z + h) - b.velocity(z - h))/(2*h), b.shearRate(z),
         1e-6*b.shearRate(z)
     );
+}
+
+
+// Viscous forms used by the OpenFOAM viscosity models (granularViscosity.H)
+
+TEST(granularViscosity, localViscosityGivesMuIStress)
+{
+    // tau = eta gammaDot = mu(I) P with I = gammaDot d sqrt(rho/P)
+    const regularisation reg;
+    const double P = 800, rho = 2500, d = 0.005;
+    for (double gammaDot : {1e-3, 0.5, 20.0, 400.0})
+    {
+        const double eta = localViscosity(gammaDot, P, rho, d, rockLaw, reg);
+        const double I = gammaDot*d*std::sqrt(rho/P);
+        EXPECT_DOUBLE_EQ(inertialNumber(gammaDot, P, rho, d), I);
+        EXPECT_NEAR(stressRatio(eta, gammaDot, P), rockLaw.mu(I), 1e-14);
+    }
+}
+
+
+TEST(granularViscosity, regularisationKeepsTheLawFinite)
+{
+    const regularisation reg{2.0, 1e-5, 1e-3};
+    const double rho = 1000, d = 0.005;
+    // P <= 0 and gammaDot = 0: evaluated at pMin and gammaDotMin
+    const double eta0 = localViscosity(0, -5, rho, d, iceLaw, reg);
+    EXPECT_DOUBLE_EQ(eta0, localViscosity(1e-5, 2.0, rho, d, iceLaw, reg));
+    EXPECT_TRUE(std::isfinite(eta0));
+    EXPECT_DOUBLE_EQ(reg.pressure(-1), 2.0);
+    EXPECT_DOUBLE_EQ(reg.pressure(std::nan("")), 2.0);
+    EXPECT_DOUBLE_EQ(reg.shearRate(3.0), 3.0);
+    EXPECT_DOUBLE_EQ(reg.friction(0.9, iceLaw), iceLaw.mu2 - 1e-3);
+    EXPECT_DOUBLE_EQ(reg.friction(-0.1, iceLaw), 0);
+    EXPECT_DOUBLE_EQ(reg.friction(0.2, iceLaw), 0.2);
+    // and G_loc stays finite at the regularised friction
+    EXPECT_TRUE(std::isfinite(localFluidity(reg.friction(1.0, iceLaw), 100, rho, d, iceLaw)));
+}
+
+
+TEST(granularViscosity, fluidityViscosityIsTheLocalLawAtGLoc)
+{
+    // eta = P/G with G = G_loc(mu): the stress ratio of that viscous state
+    // at gammaDot = gammaDot_loc(mu) is mu again (Eqs. 6 and 8)
+    const double P = 500, rho = 2500, d = 0.005;
+    for (double mu : {0.4, 0.5, 0.7})
+    {
+        const double G = localFluidity(mu, P, rho, d, rockLaw);
+        const double gammaDot = localShearRate(mu, P, rho, d, rockLaw);
+        const double eta = fluidityViscosity(P, G);
+        EXPECT_NEAR(stressRatio(eta, gammaDot, P), mu, 1e-13);
+    }
+    EXPECT_TRUE(std::isinf(fluidityViscosity(P, 0)));
+}
+
+
+TEST(granularViscosity, localFluidityMuDerivativeMatchesFiniteDifference)
+{
+    const double P = 300, rho = 1000, d = 0.0071;
+    const muILaw law = iceLaw;
+    for (double t : {1e-3, 0.1, 0.5, 0.9, 0.99})
+    {
+        const double mu = law.mu1 + t*(law.mu2 - law.mu1);
+        const double h = 1e-7*mu;
+        const double fd =
+            (localFluidity(mu + h, P, rho, d, law) - localFluidity(mu - h, P, rho, d, law))
+           /(2*h);
+        const double exact = localFluidityMuDerivative(mu, P, rho, d, law);
+        EXPECT_NEAR(exact, mu*fd, 1e-5*std::abs(exact)) << "mu = " << mu;
+    }
+    EXPECT_EQ(localFluidityMuDerivative(law.mu1, P, rho, d, law), 0);
+    EXPECT_TRUE(std::isinf(localFluidityMuDerivative(law.mu2, P, rho, d, law)));
+    // finite just above yield: K/(mu2 - mu1)
+    const double K = law.I0*std::sqrt(P/rho)/d;
+    EXPECT_NEAR
+    (
+        localFluidityMuDerivative(law.mu1*(1 + 1e-12), P, rho, d, law),
+        K/(law.mu2 - law.mu1), 1e-6*K
+    );
+}
+
+
+TEST(granularViscosity, regularisationValidationNamesTheKey)
+{
+    auto keyOf = [](const regularisation& r) -> std::string
+    {
+        try { r.validate("regularisation"); }
+        catch (const inputError& e) { return e.key(); }
+        return "<no error>";
+    };
+    EXPECT_EQ(keyOf(regularisation{0, 1e-6, 1e-3}), "regularisation.pMin");
+    EXPECT_EQ(keyOf(regularisation{1, -1, 1e-3}), "regularisation.gammaDotMin");
+    EXPECT_EQ(keyOf(regularisation{1, 1e-6, 0}), "regularisation.muEpsilon");
+    EXPECT_EQ(keyOf(regularisation{}), "<no error>");
 }
