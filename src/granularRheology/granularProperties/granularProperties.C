@@ -82,7 +82,13 @@ Foam::granularProperties::granularProperties(const dictionary& dict)
     segregation_("none"),
     oneSpeciesName_("rock"),
     phi_(0.6),
-    lambda_(0)
+    lambda_(0),
+    nonLocalCorr_(1),
+    nuMax_(1e3),
+    pName_("p"),
+    alphaName_("alpha.granular"),
+    CiName_("Ci"),
+    GName_("G")
 {
     read(dict);
 }
@@ -95,17 +101,22 @@ void Foam::granularProperties::read(const dictionary& dict)
     rheology_ = rheologyTypeNames.get("rheology", dict);
     mixture_ = mixtureTypeNames.get("mixture", dict);
     segregation_ = dict.getOrDefault<word>("segregation", "none");
+    segregationCoeffs_ =
+        dict.subOrEmptyDict(segregation_ + "Coeffs");
     phi_ = dict.getCheckOrDefault<scalar>
     (
         "phi", 0.6, scalarMinMax(VSMALL, 1)
     );
 
     lambda_ = 0;
+    nonLocalCorr_ = 1;
     if (nonLocal())
     {
-        lambda_ = dict.subDict("nonLocalCoeffs").getCheck<scalar>
+        const dictionary& nlDict = dict.subDict("nonLocalCoeffs");
+        lambda_ = nlDict.getCheck<scalar>("lambda", scalarMinMax::ge(VSMALL));
+        nonLocalCorr_ = nlDict.getCheckOrDefault<label>
         (
-            "lambda", scalarMinMax::ge(VSMALL)
+            "nCorr", 1, labelMinMax::ge(1)
         );
     }
 
@@ -155,6 +166,55 @@ void Foam::granularProperties::read(const dictionary& dict)
             );
         });
     }
+
+    if (segregation_ != "none" && !isMixture())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Invalid entry segregation " << segregation_ << " in "
+            << dict.name() << nl
+            << "    segregation needs mixture contactProbability"
+            << " (a one-species scene has nothing to segregate)" << nl
+            << exit(FatalIOError);
+    }
+
+    // Regularisation and the viscosity cap (all optional)
+    const dictionary& regDict = dict.subOrEmptyDict("regularisation");
+    const auto positive = scalarMinMax::ge(VSMALL);
+    regularisation_ = granularCore::regularisation();
+    regularisation_.pMin =
+        regDict.getCheckOrDefault<scalar>("pMin", 1, positive);
+    regularisation_.gammaDotMin =
+        regDict.getCheckOrDefault<scalar>("gammaDotMin", 1e-6, positive);
+    regularisation_.muEpsilon =
+        regDict.getCheckOrDefault<scalar>("muEpsilon", 1e-3, positive);
+    nuMax_ = regDict.getCheckOrDefault<scalar>("nuMax", 1e3, positive);
+
+    // muEpsilon must leave a flowing range mu1 < mu < mu2 - muEpsilon for
+    // every law (the mixture's coefficients are convex combinations)
+    {
+        const granularCore::mixtureRheology& m = *mixtureRheology_;
+        scalar gap = GREAT;
+        for (const granularCore::muILaw* law : {&m.rockRock(), &m.iceIce(), &m.rockIce()})
+        {
+            gap = min(gap, law->mu2 - law->mu1);
+        }
+        if (regularisation_.muEpsilon >= gap)
+        {
+            FatalIOErrorInFunction(regDict)
+                << "Invalid entry regularisation.muEpsilon "
+                << regularisation_.muEpsilon << " in " << dict.name() << nl
+                << "    must be smaller than mu2 - mu1 = " << gap
+                << " of every contact law" << nl
+                << exit(FatalIOError);
+        }
+    }
+
+    // Field names (all optional)
+    const dictionary& fieldsDict = dict.subOrEmptyDict("fields");
+    pName_ = fieldsDict.getOrDefault<word>("p", "p");
+    alphaName_ = fieldsDict.getOrDefault<word>("alpha", "alpha.granular");
+    CiName_ = fieldsDict.getOrDefault<word>("Ci", "Ci");
+    GName_ = fieldsDict.getOrDefault<word>("G", "G");
 }
 
 
@@ -181,5 +241,24 @@ void Foam::granularProperties::writeSummary(Ostream& os) const
         os  << " (" << oneSpeciesName_ << ")";
     }
     os  << nl
-        << "    segregation " << segregation_ << nl;
+        << "    segregation " << segregation_;
+    if (segregation_ == "none")
+    {
+        os  << " (C_i advected with the granular phase only)";
+    }
+    os  << nl
+        << "    fields      " << pName_ << ", " << alphaName_;
+    if (isMixture())
+    {
+        os  << ", " << CiName_;
+    }
+    if (nonLocal())
+    {
+        os  << ", " << GName_;
+    }
+    os  << nl
+        << "    regularisation pMin " << regularisation_.pMin
+        << " Pa, gammaDotMin " << regularisation_.gammaDotMin
+        << " 1/s, muEpsilon " << regularisation_.muEpsilon
+        << ", nuMax " << nuMax_ << " m2/s" << nl;
 }

@@ -30,7 +30,30 @@ Description
     }
     oneSpeciesCoeffs { species rock; }  // mixture oneSpecies: which grain
     nonLocalCoeffs   { lambda 0.4; }    // rheology nonLocal: Eq. 9
+                                     // (optional nCorr 1: fluidity
+                                     // updates per viscosity update)
+
+    // Optional (defaults shown): regularisation of the viscous forms
+    // (granularCore/granularViscosity.H) and the viscosity cap
+    regularisation
+    {
+        pMin        1;       // [Pa]   P -> max(P, pMin)
+        gammaDotMin 1e-6;    // [1/s]  gammaDot -> max(gammaDot, gammaDotMin)
+        muEpsilon   1e-3;    // [-]    mu -> min(mu, mu2bar - muEpsilon)
+        nuMax       1e3;     // [m2/s] kinematic viscosity cap
+    }
+    // Optional (defaults shown): names of the fields the models use
+    fields
+    {
+        p       p;              // pressure of the solver (granular P >= 0)
+        alpha   alpha.granular; // phase fraction of the granular phase
+        Ci      Ci;             // ice concentration (mixtures only)
+        G       G;              // fluidity (nonLocal only)
+    }
     \endverbatim
+
+    A segregation model other than none needs mixture contactProbability;
+    its coefficients are read from the subdictionary <segregation>Coeffs.
 
     A one-species scene needs only its own species and contact law
     (rock: species.rock and muI.rockRock; ice: species.ice and muI.iceIce).
@@ -50,6 +73,7 @@ SourceFiles
 #include "Enum.H"
 #include "MinMax.H"
 #include "mixtureRheology.H"
+#include "granularViscosity.H"
 
 #include <memory>
 
@@ -71,10 +95,18 @@ private:
     rheologyType rheology_;
     mixtureType mixture_;
     word segregation_;
+    dictionary segregationCoeffs_;
     word oneSpeciesName_;
     scalar phi_;
     scalar lambda_;
+    label nonLocalCorr_;
     std::unique_ptr<granularCore::mixtureRheology> mixtureRheology_;
+    granularCore::regularisation regularisation_;
+    scalar nuMax_;
+    word pName_;
+    word alphaName_;
+    word CiName_;
+    word GName_;
 
 public:
 
@@ -95,6 +127,13 @@ public:
     //- Name of the selected segregation model ("none" when off)
     const word& segregation() const noexcept { return segregation_; }
 
+    //- Coefficients of the segregation model (<segregation>Coeffs; empty
+    //  when absent)
+    const dictionary& segregationCoeffs() const noexcept
+    {
+        return segregationCoeffs_;
+    }
+
     //- "rock" or "ice" for a one-species scene
     const word& oneSpeciesName() const noexcept { return oneSpeciesName_; }
 
@@ -109,11 +148,44 @@ public:
     //- NGF amplitude lambda (0 for the local rheology)
     scalar lambda() const noexcept { return lambda_; }
 
+    //- Linearised fluidity updates per viscosity update (nonLocalCoeffs
+    //  nCorr, default 1)
+    label nonLocalCorrectors() const noexcept { return nonLocalCorr_; }
+
     //- The mixture (a one-species scene is a mixture of one grain)
     const granularCore::mixtureRheology& mixtureRheology() const
     {
         return *mixtureRheology_;
     }
+
+    //- Bulk density of the granular phase, phi rho(C_i) [kg/m3]
+    scalar bulkDensity(scalar Ci) const
+    {
+        return phi_*mixtureRheology_->density(Ci);
+    }
+
+    //- The bulk density a granular phase's transport entry rho must have:
+    //  phi rho of the species (one species) or of rock (mixture: C_i = 0;
+    //  rockIceFoam adds alpha C_i phi (rho_i - rho_r))
+    scalar referenceBulkDensity() const
+    {
+        return bulkDensity(isMixture() ? 0 : oneSpeciesConcentration());
+    }
+
+    //- Regularisation of P, gammaDot and mu
+    const granularCore::regularisation& regularisation() const noexcept
+    {
+        return regularisation_;
+    }
+
+    //- Kinematic viscosity cap [m2/s]
+    scalar nuMax() const noexcept { return nuMax_; }
+
+    //- Field names
+    const word& pName() const noexcept { return pName_; }
+    const word& alphaName() const noexcept { return alphaName_; }
+    const word& CiName() const noexcept { return CiName_; }
+    const word& GName() const noexcept { return GName_; }
 
     //- One line per active effect, for the solver's start-up log
     void writeSummary(Ostream& os) const;
