@@ -1,0 +1,208 @@
+#include "createRDeltaT.H"
+
+Info<< "Reading field p_rgh\n" << endl;
+volScalarField p_rgh
+(
+    IOobject
+    (
+        "p_rgh",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+Info<< "Reading field U\n" << endl;
+volVectorField U
+(
+    IOobject
+    (
+        "U",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+#include "createPhi.H"
+
+
+// The scene: the one dictionary that names the simulated effects
+Info<< "Reading granularProperties\n" << endl;
+const granularProperties granular(granularPropertiesDict(mesh));
+granular.writeSummary(Info);
+Info<< endl;
+
+// Ice concentration of the granular phase (mixtures only); created before
+// the transport model, whose rheology uses it
+autoPtr<volScalarField> CiPtr;
+if (granular.isMixture())
+{
+    Info<< "Reading field " << granular.CiName() << nl << endl;
+    CiPtr.reset
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                granular.CiName(),
+                runTime.timeName(),
+                mesh,
+                IOobject::MUST_READ,
+                IOobject::AUTO_WRITE
+            ),
+            mesh
+        )
+    );
+    checkConcentration(CiPtr());
+}
+
+
+Info<< "Reading transportProperties\n" << endl;
+granularTwoPhaseMixture mixture(U, phi);
+
+volScalarField& alpha1(mixture.alpha1());
+volScalarField& alpha2(mixture.alpha2());
+
+const dimensionedScalar& rho1 = mixture.rho1();
+const dimensionedScalar& rho2 = mixture.rho2();
+
+if (alpha1.name() != granular.alphaName())
+{
+    FatalErrorInFunction
+        << "The granular phase fraction is " << alpha1.name()
+        << " but constant/granularProperties names " << granular.alphaName()
+        << " (entry fields.alpha)" << exit(FatalError);
+}
+
+// Bulk density of the granular phase: rho1 = phi rho_rock (mixture) or
+// phi rho_species (checked by the viscosity model); a mixture adds
+// C_i phi (rho_ice - rho_rock)
+const dimensionedScalar drhoIce
+(
+    "drhoIce",
+    dimDensity,
+    granular.isMixture() ? granular.bulkDensity(1) - granular.bulkDensity(0) : 0
+);
+
+// Need to store rho for ddt(rho, U)
+volScalarField rho
+(
+    IOobject
+    (
+        "rho",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT
+    ),
+    alpha1*rho1 + alpha2*rho2
+);
+if (CiPtr.valid())
+{
+    rho == alpha1*rho1 + alpha2*rho2 + alpha1*CiPtr()*drhoIce;
+}
+rho.oldTime();
+
+
+// Mass flux
+surfaceScalarField rhoPhi
+(
+    IOobject
+    (
+        "rhoPhi",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    fvc::interpolate(rho)*phi
+);
+
+
+#include "readGravitationalAcceleration.H"
+#include "periodicGravity.H"
+#include "readhRef.H"
+#include "gh.H"
+
+
+volScalarField p
+(
+    IOobject
+    (
+        "p",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    p_rgh + rho*gh
+);
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell
+(
+    p,
+    p_rgh,
+    pimple.dict(),
+    pRefCell,
+    pRefValue
+);
+
+if (p_rgh.needReference())
+{
+    p += dimensionedScalar
+    (
+        "p",
+        p.dimensions(),
+        pRefValue - getRefCellValue(p, pRefCell)
+    );
+    p_rgh = p - rho*gh;
+}
+
+mesh.setFluxRequired(p_rgh.name());
+mesh.setFluxRequired(alpha1.name());
+if (CiPtr.valid())
+{
+    // CiEqn.flux() adds the ice's density deficit to rhoPhi
+    mesh.setFluxRequired(CiPtr().name());
+}
+
+// The viscosities again, now that p exists (the transport model was built
+// before it, with P = pMin)
+mixture.correctViscosity();
+
+// MULES compressed flux is registered in case scalarTransport FO needs it.
+surfaceScalarField alphaPhiUn
+(
+    IOobject
+    (
+        "alphaPhiUn",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    mesh,
+    dimensionedScalar(phi.dimensions(), Zero)
+);
+
+// Segregation flux of the C_i equation (mixtures only)
+autoPtr<segregationModel> segregation;
+if (CiPtr.valid())
+{
+    segregation = segregationModel::New
+    (
+        granular.segregation(),
+        granular.segregationCoeffs(),
+        alpha1,
+        CiPtr()
+    );
+}
+
+#include "createMRF.H"
+#include "createFvOptions.H"

@@ -1,0 +1,77 @@
+/*---------------------------------------------------------------------------*\
+  rockIceFoam
+
+Class
+    Foam::granularTwoPhaseMixture
+
+Description
+    The granular + air mixture of rockIceFoam: interFoam's
+    immiscibleIncompressibleTwoPhaseMixture whose first phase uses the
+    granular viscosity model (transportModel granular), with the viscosity
+    update separated from the interface update.
+
+    The VoF alpha equation (reused unchanged from the v1912 source) calls
+    mixture.correct() up to nAlphaCorr + 2 times per time step; the granular
+    viscosity depends on U, p and C_i but not on alpha, so here correct()
+    updates only the interface (curvature, nHatf) and correctViscosity()
+    (called once per outer corrector, after the alpha and C_i equations)
+    updates the viscosities, so that the rheology (an NGF solve for
+    rheology nonLocal) runs once per step.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularTwoPhaseMixture_H
+#define granularTwoPhaseMixture_H
+
+#include "immiscibleIncompressibleTwoPhaseMixture.H"
+#include "granular.H"
+
+namespace Foam
+{
+
+class granularTwoPhaseMixture
+:
+    public immiscibleIncompressibleTwoPhaseMixture
+{
+public:
+
+    granularTwoPhaseMixture
+    (
+        const volVectorField& U,
+        const surfaceScalarField& phi
+    )
+    :
+        immiscibleIncompressibleTwoPhaseMixture(U, phi)
+    {
+        if (!isA<viscosityModels::granular>(nuModel1()))
+        {
+            FatalIOErrorInFunction(subDict(phase1Name()))
+                << "rockIceFoam: the first phase (" << phase1Name()
+                << ") of " << objectPath() << " must have transportModel "
+                << viscosityModels::granular::typeName << nl
+                << exit(FatalIOError);
+        }
+    }
+
+    //- The granular phase's viscosity model
+    const viscosityModels::granular& granularModel() const
+    {
+        return refCast<const viscosityModels::granular>(nuModel1());
+    }
+
+    //- Interface properties only (see Description)
+    virtual void correct()
+    {
+        interfaceProperties::correct();
+    }
+
+    //- The phases' viscosities and the mixture viscosity
+    void correctViscosity()
+    {
+        incompressibleTwoPhaseMixture::correct();
+    }
+};
+
+} // End namespace Foam
+
+#endif
