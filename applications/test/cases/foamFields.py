@@ -1,0 +1,58 @@
+"""Minimal readers of OpenFOAM ascii fields for the end-to-end case tests
+(sourced by the *Test.sh scripts through /usr/bin/python3)."""
+import re
+
+import numpy as np
+
+
+def internal_field(path):
+    """The internalField of an ascii volScalarField/volVectorField as an
+    array (N,) or (N, 3); a uniform field is returned as its one value."""
+    text = open(path).read()
+    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\((.*?)\n\)\s*;",
+                  text, re.S)
+    if m:
+        kind, n, body = m.group(1), int(m.group(2)), m.group(3)
+        if kind == "vector":
+            vals = np.array([float(x) for x in body.replace("(", " ").replace(")", " ").split()])
+            return vals.reshape(n, 3)
+        return np.array([float(x) for x in body.split()])
+    m = re.search(r"internalField\s+uniform\s+([^;]+);", text)
+    if not m:
+        raise ValueError(f"no internalField in {path}")
+    v = m.group(1).strip()
+    if v.startswith("("):
+        return np.array([float(x) for x in v.strip("()").split()])
+    return np.array(float(v))
+
+
+def write_internal_field(path, values):
+    """Replace the internalField of an ascii field file by values (N,) or
+    (N, 3)."""
+    text = open(path).read()
+    values = np.asarray(values)
+    if values.ndim == 2:
+        body = "\n".join(f"({a:.12g} {b:.12g} {c:.12g})" for a, b, c in values)
+        kind = "vector"
+    else:
+        body = "\n".join(f"{a:.12g}" for a in values)
+        kind = "scalar"
+    new = f"internalField   nonuniform List<{kind}>\n{len(values)}\n(\n{body}\n)\n;"
+    text, n = re.subn(r"internalField\s+(nonuniform\s+List<\w+>\s*\d+\s*\(.*?\n\)|uniform\s+[^;]+)\s*;",
+                      lambda _: new, text, count=1, flags=re.S)
+    if n != 1:
+        raise ValueError(f"no internalField in {path}")
+    open(path, "w").write(text)
+
+
+def log_times(log):
+    """(time, ExecutionTime) pairs of a solver log."""
+    t, e = [], []
+    cur = None
+    for line in open(log):
+        if line.startswith("Time = "):
+            cur = float(line.split()[2])
+        elif line.startswith("ExecutionTime = ") and cur is not None:
+            t.append(cur)
+            e.append(float(line.split()[2]))
+    return np.array(t), np.array(e)
