@@ -28,7 +28,7 @@ set_target_properties(granularCore PROPERTIES
 include(GoogleTest)
 enable_testing()
 
-foreach(name granularCore inclinedColumn)
+foreach(name granularCore inclinedColumn segregation)
     add_executable(Test-${name} ${name}/Test-${name}.C)
     set_source_files_properties(${name}/Test-${name}.C PROPERTIES LANGUAGE CXX)
     target_compile_options(Test-${name} PRIVATE -Wall -Wextra)

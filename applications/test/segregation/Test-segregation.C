@@ -1,0 +1,425 @@
+/*---------------------------------------------------------------------------*\
+  rockIceFoam: unit and verification tests of the segregation closures
+  (segregationVelocity) and the transient segregating column
+  (segregatingColumn) of granularCore
+\*---------------------------------------------------------------------------*/
+
+#include "segregatingColumn.H"
+#include "inputError.H"
+
+#include <gtest/gtest.h>
+#include <cmath>
+#include <functional>
+
+using namespace granularCore;
+
+namespace
+{
+
+const muILaw rockLaw{0.38, 0.74, 0.412};
+const muILaw iceLaw{0.144, 0.44, 0.147};
+
+const double dSmall = 0.005;
+
+species rockOf(double R) { return {R >= 1 ? R*dSmall : dSmall, 2500}; }
+species iceOf(double R) { return {R >= 1 ? dSmall : dSmall/R, 1000}; }
+
+mixtureRheology makeMixture(double R)
+{
+    // rock-ice contacts as smooth as ice-ice (the paper's mu_ri = mu_ii)
+    return mixtureRheology(rockOf(R), iceOf(R), rockLaw, iceLaw, iceLaw);
+}
+
+std::string keyOf(const std::function<void()>& f)
+{
+    try
+    {
+        f();
+    }
+    catch (const inputError& e)
+    {
+        return e.key();
+    }
+    return "<no error>";
+}
+
+} // End anonymous namespace
+
+
+// ---------------------------------------------------------------------------
+// Closures
+// ---------------------------------------------------------------------------
+
+TEST(segregationClosure, noSizeOrDensityDifferenceNoFlux)
+{
+    segregationClosure c;
+    c.kappa = 0.5;
+    const species a{0.006, 1800};
+    for (double C : {0.0, 0.1, 0.5, 0.9, 1.0})
+    {
+        for (double gd : {0.0, 1.0, 37.0})
+        {
+            EXPECT_EQ(c.iceFlux(a, a, C, gd), 0.0);
+            EXPECT_EQ(c.iceVelocity(a, a, C, gd), 0.0);
+        }
+    }
+    // Diffusion still mixes
+    EXPECT_GT(c.diffusivity(a, a, 0.5, 10), 0);
+}
+
+
+TEST(segregationClosure, fluxVanishesAtPureSpeciesAndZeroShear)
+{
+    const segregationClosure c;
+    for (double R : {0.5, 1.0, 2.0})
+    {
+        EXPECT_EQ(c.iceFlux(rockOf(R), iceOf(R), 0, 10), 0.0);
+        EXPECT_EQ(c.iceFlux(rockOf(R), iceOf(R), 1, 10), 0.0);
+        EXPECT_EQ(c.iceFlux(rockOf(R), iceOf(R), 0.4, 0), 0.0);
+    }
+}
+
+
+TEST(segregationClosure, lightOrLargeIceRisesForRUpToOne)
+{
+    // R <= 1: ice is lighter and at least as large: both mechanisms push
+    // it up, at every concentration and for any kappa and friction factor
+    for (double R : {0.5, 0.7, 1.0})
+    {
+        for (double kappa : {-0.9, 0.0, 0.9})
+        {
+            for (double f : {0.0, 0.3, 1.0})
+            {
+                segregationClosure c;
+                c.kappa = kappa;
+                c.frictionFactor = f;
+                for (double C = 0.05; C < 1; C += 0.05)
+                {
+                    EXPECT_GT(c.iceFlux(rockOf(R), iceOf(R), C, 5), 0)
+                        << "R " << R << " kappa " << kappa << " C " << C;
+                }
+            }
+        }
+    }
+}
+
+
+TEST(segregationClosure, densityOnlyMatchesLinearModel)
+{
+    // Equal sizes: F = C_D d ln(rho_r/rho_i) gammaDot C (1 - C)
+    const segregationClosure c;
+    const species r{0.005, 2500}, i{0.005, 1000};
+    const double C = 0.3, gd = 12;
+    EXPECT_NEAR
+    (
+        c.iceFlux(r, i, C, gd),
+        0.081*0.005*std::log(2.5)*gd*C*(1 - C),
+        1e-15
+    );
+}
+
+
+TEST(segregationClosure, sizeOnlyMatchesLinearModel)
+{
+    // Equal densities, ice large (R = 0.5): w_l = 0.26 d_s ln(d_l/d_s)
+    // gammaDot (1 - c_l) (Schlick et al. 2015)
+    const segregationClosure c;
+    const species r{0.005, 2500}, i{0.01, 2500};
+    const double C = 0.6, gd = 3;
+    EXPECT_NEAR
+    (
+        c.iceVelocity(r, i, C, gd),
+        0.26*0.005*std::log(2.0)*gd*(1 - C),
+        1e-15
+    );
+}
+
+
+TEST(segregationClosure, competitionForRAboveOneChangesSignWithConcentration)
+{
+    // R = 2: small light ice, large heavy rock. With the size term
+    // strongest where ice (small) is scarce (kappa > 0) and comparable in
+    // size to the density term, ice sinks at C_i = 0.2 and rises at 0.5, as
+    // in Cui et al. Fig. 3b / Duan et al. 2021.
+    const double R = 2;
+    segregationClosure c;
+    c.kappa = 0.8;
+    // density term over the size term at C_i = 0.5, where (1 + kappa
+    // (C_L - C_S)) = 1: choose f_mu so that S_rho/S_d = 1.2 there
+    const double dbar = 0.5*(rockOf(R).d + iceOf(R).d);
+    const double Srho = c.CD*dbar*std::log(2.5);
+    c.frictionFactor = Srho/(1.2*c.CS*dSmall*std::log(R));
+    ASSERT_LE(c.frictionFactor, 1);
+
+    EXPECT_LT(c.iceFlux(rockOf(R), iceOf(R), 0.2, 5), 0);
+    EXPECT_GT(c.iceFlux(rockOf(R), iceOf(R), 0.5, 5), 0);
+
+    // exactly one change of sign in (0, 1)
+    int changes = 0;
+    double prev = c.length(rockOf(R), iceOf(R), 0.001);
+    for (double C = 0.002; C < 1; C += 0.001)
+    {
+        const double s = c.length(rockOf(R), iceOf(R), C);
+        changes += (s > 0) != (prev > 0);
+        prev = s;
+    }
+    EXPECT_EQ(changes, 1);
+
+    // Without the asymmetry the direction is the opposite: the density
+    // term scales with the mixture diameter dbar, largest where the large
+    // rock dominates, so ice would rise at C_i = 0.2, against the DEM
+    c.kappa = 0;
+    EXPECT_GT(c.iceFlux(rockOf(R), iceOf(R), 0.2, 5), 0);
+    EXPECT_LT(c.iceFlux(rockOf(R), iceOf(R), 0.95, 5), 0);
+}
+
+
+TEST(segregationClosure, antisymmetricUnderSpeciesSwap)
+{
+    // The flux of rock computed by swapping the labels is minus that of ice
+    for (double R : {0.5, 0.7, 1.0, 2.0})
+    {
+        segregationClosure c;
+        c.kappa = 0.6;
+        c.frictionFactor = 0.4;
+        for (double C : {0.1, 0.35, 0.5, 0.8})
+        {
+            const double Fi = c.iceFlux(rockOf(R), iceOf(R), C, 7);
+            const double Fr = c.iceFlux(iceOf(R), rockOf(R), 1 - C, 7);
+            EXPECT_NEAR(Fr, -Fi, 1e-15*std::abs(Fi) + 1e-300)
+                << "R " << R << " C " << C;
+        }
+    }
+}
+
+
+TEST(segregationClosure, diffusivityIsAGammaDotDbarSquared)
+{
+    const segregationClosure c;
+    const species r{0.01, 2500}, i{0.005, 1000};
+    EXPECT_NEAR(c.diffusivity(r, i, 0.5, 4), 0.042*4*0.0075*0.0075, 1e-18);
+    EXPECT_EQ(c.diffusivity(r, i, 0.5, 0), 0.0);
+}
+
+
+TEST(segregationClosure, badInputNamesTheKey)
+{
+    auto bad = [](auto modify)
+    {
+        segregationClosure c;
+        modify(c);
+        return keyOf([&] { c.validate(); });
+    };
+    EXPECT_EQ(bad([](segregationClosure& c) { c.CS = -1; }), "segregation.CS");
+    EXPECT_EQ(bad([](segregationClosure& c) { c.CD = NAN; }), "segregation.CD");
+    EXPECT_EQ(bad([](segregationClosure& c) { c.A = -0.1; }), "segregation.A");
+    EXPECT_EQ(bad([](segregationClosure& c) { c.kappa = 1; }), "segregation.kappa");
+    EXPECT_EQ(bad([](segregationClosure& c) { c.frictionFactor = 1.5; }),
+        "segregation.frictionFactor");
+    EXPECT_EQ(bad([](segregationClosure&) {}), "<no error>");
+}
+
+
+// ---------------------------------------------------------------------------
+// Segregating column
+// ---------------------------------------------------------------------------
+
+namespace
+{
+
+columnSettings columnOf(double thetaDeg, double H, int N)
+{
+    columnSettings s;
+    s.theta = thetaDeg*M_PI/180;
+    s.H = H;
+    s.nCells = N;
+    return s;
+}
+
+
+//- Gray & Chugunov (2006) steady balance with constant coefficients,
+//  q C (1 - C) = D dC/dz, zero net flux: C = 1/(1 + exp(-Pe (z/H - zeta0))),
+//  Pe = q H/D, zeta0 from the mean Cbar:
+//  exp(-Pe zeta0) = (exp(Pe Cbar) - 1)/(exp(Pe) - exp(Pe Cbar))
+double grayChugunov(double zeta, double Pe, double Cbar)
+{
+    const double a = std::exp(Pe*Cbar);
+    const double x = (a - 1)/(std::exp(Pe) - a);
+    const double zeta0 = -std::log(x)/Pe;
+    return 1/(1 + std::exp(-Pe*(zeta - zeta0)));
+}
+
+
+//- Cell average of the analytic profile (Simpson on the cell)
+double cellAverage(double z0, double z1, double H, double Pe, double Cbar)
+{
+    const int n = 8;
+    double s = 0;
+    for (int k = 0; k <= 2*n; ++k)
+    {
+        const double z = z0 + (z1 - z0)*k/(2*n);
+        const double w = (k == 0 || k == 2*n) ? 1 : (k % 2 ? 4 : 2);
+        s += w*grayChugunov(z/H, Pe, Cbar);
+    }
+    return s/(6*n);
+}
+
+} // End anonymous namespace
+
+
+TEST(segregatingColumn, conservesIceToRoundOffAndStaysBounded)
+{
+    // R = 0.7, the paper's creeping case, NGF shear re-solved every step,
+    // from an uneven start
+    const mixtureRheology m = makeMixture(0.7);
+    segregationSettings s;
+    s.endTime = 5;
+    s.maxDeltaT = 0.05;
+    const segregatingColumn col(m, columnOf(20, 0.1, 100), segregationClosure{}, s);
+    Eigen::VectorXd C0(100);
+    for (int j = 0; j < 100; ++j)
+    {
+        C0(j) = 0.5 + 0.4*std::sin(0.3*j);
+    }
+    const segregationResult r = col.run(C0);
+    ASSERT_EQ(r.status, columnStatus::flowing) << r.message;
+    EXPECT_GT(r.steps, 50);
+    EXPECT_NEAR(r.Ci.sum(), C0.sum(), 1e-12*C0.sum());
+    EXPECT_GE(r.Ci.minCoeff(), -1e-14);
+    EXPECT_LE(r.Ci.maxCoeff(), 1 + 1e-14);
+}
+
+
+TEST(segregatingColumn, staysBoundedAtFullSegregation)
+{
+    // A sharp start (all ice on top) and the largest Courant number
+    const mixtureRheology m = makeMixture(0.5);
+    segregationSettings s;
+    s.endTime = 3;
+    s.cfl = 1;
+    const segregatingColumn col(m, columnOf(20, 0.1, 50), segregationClosure{}, s);
+    Eigen::VectorXd C0 = Eigen::VectorXd::Zero(50);
+    C0.tail(25).setOnes();
+    const segregationResult r = col.run(C0);
+    EXPECT_GE(r.Ci.minCoeff(), -1e-14);
+    EXPECT_LE(r.Ci.maxCoeff(), 1 + 1e-14);
+    EXPECT_NEAR(r.Ci.sum(), 25, 1e-11);
+}
+
+
+TEST(segregatingColumn, grayChugunovSteadyProfileFirstOrder)
+{
+    // Equal sizes, density only, uniform shear: q = gammaDot C_D d ln 2.5
+    // and D = A gammaDot d^2 are constant, so the steady state is the
+    // Gray & Chugunov (2006) logistic profile; the upwinded segregation
+    // flux makes the scheme first order
+    const species r{0.005, 2500}, i{0.005, 1000};
+    const mixtureRheology m(r, i, rockLaw, iceLaw, iceLaw);
+    const segregationClosure c;
+    const double gd = 10, H = 0.02, Cbar = 0.4;
+    const double q = gd*c.CD*0.005*std::log(2.5);
+    const double D = c.A*gd*0.005*0.005;
+    const double Pe = q*H/D;
+    ASSERT_GT(Pe, 5);
+
+    std::vector<double> err;
+    for (int N : {20, 40, 80})
+    {
+        segregationSettings s;
+        s.shear = segregationSettings::shearModel::uniform;
+        s.gammaDot = gd;
+        s.endTime = 40*H*H/D;          // many diffusion times: steady
+        s.maxDeltaT = 1e9;
+        s.writeInterval = s.endTime;
+        const segregatingColumn col(m, columnOf(20, H, N), c, s);
+        const segregationResult res = col.run(Cbar);
+        double e = 0;
+        for (int j = 0; j < N; ++j)
+        {
+            const double exact = cellAverage(j*H/N, (j + 1)*H/N, H, Pe, Cbar);
+            e = std::max(e, std::abs(res.Ci(j) - exact));
+        }
+        err.push_back(e);
+        EXPECT_NEAR(res.Ci.mean(), Cbar, 1e-12);
+    }
+    const double p1 = std::log2(err[0]/err[1]);
+    const double p2 = std::log2(err[1]/err[2]);
+    EXPECT_LT(err[2], 0.02);
+    EXPECT_GT(p1, 0.85);
+    EXPECT_GT(p2, 0.85);
+    RecordProperty("errN80", std::to_string(err[2]));
+    std::printf
+    (
+        "Gray-Chugunov Pe = %.2f: max error %.3e %.3e %.3e, orders %.2f %.2f\n",
+        Pe, err[0], err[1], err[2], p1, p2
+    );
+}
+
+
+TEST(segregatingColumn, wellMixedStartSegregatesAndSharpensVelocity)
+{
+    // R = 1 (density only), C_i = 0.5, 20 deg: ice rises; the ice-rich top
+    // flows faster than the well-mixed layer did
+    const mixtureRheology m = makeMixture(1);
+    segregationSettings s;
+    s.endTime = 60;
+    s.maxDeltaT = 0.05;
+    s.writeInterval = 1;
+    const columnSettings cs = columnOf(20, 0.1, 80);
+    const segregatingColumn col(m, cs, segregationClosure{}, s);
+    const segregationResult r = col.run(0.5);
+    ASSERT_EQ(r.status, columnStatus::flowing) << r.message;
+    ASSERT_GT(r.series.size(), 10u);
+    EXPECT_NEAR(r.series.front().dComOverFin, 0, 1e-12);
+    EXPECT_GT(r.series.back().dComOverFin, 0.5);
+    EXPECT_GT(r.Ci.tail(5).mean(), 0.9);
+    EXPECT_LT(r.Ci.head(5).mean(), 0.2);
+
+    // The velocity profile sharpens: against the well-mixed column, the
+    // rock-rich lower half (below the rocks' stopping angle) slows down and
+    // the shear concentrates in the ice-rich top
+    const concentrationProfile mixed = concentrationProfile::uniform(0.5);
+    const inclinedColumn c0(m, mixed, cs);
+    const columnResult r0 = c0.solve();
+    ASSERT_EQ(r0.status, columnStatus::flowing);
+    const int N = cs.nCells;
+    const double ratioSeg = r.column.u(N/2)/r.column.u(N);
+    const double ratioMixed = r0.u(N/2)/r0.u(N);
+    EXPECT_LT(ratioSeg, 0.5*ratioMixed);
+    std::printf
+    (
+        "R = 1: dCOM/dCOM_fin %.3f at t = %g s; u(H/2)/u(H) %.3f (mixed %.3f)\n",
+        r.series.back().dComOverFin, r.series.back().t, ratioSeg, ratioMixed
+    );
+}
+
+
+TEST(segregatingColumn, badSettingsNameTheKey)
+{
+    const mixtureRheology m = makeMixture(1);
+    auto bad = [&](auto modify)
+    {
+        segregationSettings s;
+        s.endTime = 1;
+        modify(s);
+        return keyOf([&]
+        {
+            segregatingColumn(m, columnOf(20, 0.1, 10), segregationClosure{}, s);
+        });
+    };
+    EXPECT_EQ(bad([](segregationSettings& s) { s.endTime = 0; }), "segregation.endTime");
+    EXPECT_EQ(bad([](segregationSettings& s) { s.cfl = 1.5; }), "segregation.cfl");
+    EXPECT_EQ(bad([](segregationSettings& s) { s.shearInterval = 0; }),
+        "segregation.shearInterval");
+    EXPECT_EQ(bad([](segregationSettings& s) { s.maxDeltaT = -1; }), "segregation.maxDeltaT");
+    EXPECT_EQ(bad([](segregationSettings&) {}), "<no error>");
+
+    segregationSettings s;
+    s.endTime = 1;
+    const segregatingColumn col(m, columnOf(20, 0.1, 10), segregationClosure{}, s);
+    Eigen::VectorXd C0 = Eigen::VectorXd::Constant(10, 0.5);
+    C0(3) = 1.2;
+    EXPECT_EQ(keyOf([&] { col.run(C0); }), "segregation.initial");
+    EXPECT_EQ(keyOf([&] { col.run(Eigen::VectorXd::Constant(4, 0.5)); }),
+        "segregation.initial");
+}

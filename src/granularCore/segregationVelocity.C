@@ -1,0 +1,64 @@
+#include "segregationVelocity.H"
+#include "inputError.H"
+
+#include <cmath>
+
+namespace granularCore
+{
+
+void segregationClosure::validate(const std::string& prefix) const
+{
+    auto nonNegative = [&](const char* key, double v)
+    {
+        requireFinite(prefix + "." + key, v);
+        if (v < 0)
+        {
+            throw inputError(prefix + "." + key, "must be >= 0");
+        }
+    };
+    nonNegative("CS", CS);
+    nonNegative("CD", CD);
+    nonNegative("A", A);
+    requireFinite(prefix + ".kappa", kappa);
+    if (!(std::abs(kappa) < 1))
+    {
+        throw inputError
+        (
+            prefix + ".kappa",
+            "must satisfy |kappa| < 1 (the size flux keeps its sign)"
+        );
+    }
+    requireInRange(prefix + ".frictionFactor", frictionFactor, 0, 1);
+}
+
+
+double segregationClosure::length
+(
+    const species& rock,
+    const species& ice,
+    double Ci
+) const
+{
+    const double Cr = 1 - Ci;
+    const double dbar = Ci*ice.d + Cr*rock.d;
+
+    // Density: the lighter species rises
+    const double Srho = CD*dbar*std::log(rock.rho/ice.rho);
+
+    // Size: the larger species rises; sigma = sign of ln(d_i/d_r)
+    const double lnR = std::log(ice.d/rock.d);     // > 0: ice large
+    if (lnR == 0)
+    {
+        return Srho;
+    }
+    const bool iceLarge = lnR > 0;
+    const double dS = iceLarge ? rock.d : ice.d;
+    const double CL = iceLarge ? Ci : Cr;
+    const double CS_ = 1 - CL;
+    const double Sd = frictionFactor*CS*dS*std::abs(lnR);
+    const double sigma = iceLarge ? 1 : -1;
+
+    return Srho + sigma*Sd*(1 + kappa*(CL - CS_));
+}
+
+} // End namespace granularCore
