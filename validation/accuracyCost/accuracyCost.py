@@ -1,0 +1,369 @@
+#!/usr/bin/python3
+"""What accuracy costs in time (issue 7, item 2).
+
+For every flowing DEM case in validation/dem/data, the price of each step of
+fidelity, measured on this machine:
+
+- model: one-species local mu(I) with concentration-weighted coefficients
+  (the older rock-ice models; mixtures only), contact-probability local
+  mu(I), contact-probability NGF;
+- resolution: ngfColumn with N = 10 ... 10^4 cells, uniform and
+  surface-graded meshes (rockIceFoam chute2D: hook, skipped while the solver
+  is not built);
+- solver: ngfColumn, rockIceFoam 2D (hook), and the DEM itself (its wall
+  time from the reference data's metadata).
+
+Error: Theil's T and RMSLE against the DEM (over the flowing layers,
+validation/profiles/demValidation.py) and against the finest continuum
+solution (the same model and mesh at N = 10^4). Time: ngfColumn's
+in-process solve (median of repeats, -benchmark) and the whole process
+(median of repeated runs, OpenFOAM start-up included). Outputs README.md
+(table, cost-growth exponent, cheapest setting with T <= 0.1 and its
+speed-up over DEM), results.json and plots/pareto.png.
+
+    validation/accuracyCost/run                 # full study
+    validation/accuracyCost/run --ci --out DIR  # reduced: N = 10, 100, 1000, no timing repeats
+"""
+import argparse
+import json
+import math
+import os
+import shutil
+import statistics
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "profiles"))
+import demValidation as dv  # noqa: E402
+
+N_FULL = [10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000]
+N_CI = [10, 100, 1000]
+MESHES = ("uniform", "surfaceGraded")
+COLORS = {"cw-local": "tab:green", "local": "tab:blue", "NGF": "tab:red", "chute2D": "tab:purple"}
+MARK = {"uniform": "o", "surfaceGraded": "s"}
+
+
+def repeats_for(N, ci):
+    return 1 if ci else int(max(5, min(2000, 2e5/N)))
+
+
+def study_case(case, fits, cset, Ns, tmp, ci, proc_repeats):
+    laws, notes = dv.coefficient_set(case, cset, fits)
+    models = (["cw-local"] if case.species == "mixture" else []) + ["local", "NGF"]
+    rows = []
+    for model in models:
+        for mesh in MESHES:
+            fine = None
+            runs = []
+            for N in sorted(Ns, reverse=True):      # finest first: the reference of the rest
+                d = os.path.join(tmp, f"{case.name}_{model}_{mesh}_{N}")
+                dv.write_case(d, case, laws, model, "phi0.6", N=N, mesh=mesh)
+                r = dv.run_ngf(d, repeats=repeats_for(N, ci), process_repeats=proc_repeats)
+                if r["status"] == "error":
+                    raise RuntimeError(f"ngfColumn failed on {d}:\n{r['message']}")
+                row = {"case": case.name, "solver": "ngfColumn", "model": model, "mesh": mesh, "N": N,
+                       "set": cset, "status": r["status"], "solve_s": r["solve_s"],
+                       "process_s": r["process_s"], "repeats": repeats_for(N, ci)}
+                if "profile" in r:
+                    up = dv.slab_average(case, r["profile"]["z"], r["profile"]["u"])
+                    row["u_pred"] = up
+                    row.update({k: v for k, v in dv.metrics(case.u_layers, up).items()})
+                    if fine is None:
+                        fine = up
+                    fm = dv.metrics(fine, up)
+                    row["T_fine"], row["RMSLE_fine"] = fm["T"], fm["RMSLE"]
+                    row["maxrel_fine"] = float(np.max(np.abs(up - fine))/np.max(np.abs(fine))) \
+                        if np.max(np.abs(fine)) > 0 else float("nan")
+                runs.append(row)
+            rows += sorted(runs, key=lambda r: r["N"])
+    return rows, notes
+
+
+def pooled(rows, cases, model, mesh, N, sel, key="u_pred", ref=None):
+    rr = [r for r in rows if r["model"] == model and r["mesh"] == mesh and r["N"] == N
+          and key in r and sel(cases[r["case"]])]
+    if not rr:
+        return None
+    u = np.concatenate([cases[r["case"]].u_layers for r in rr])
+    up = np.concatenate([r[key] for r in rr])
+    m = dv.metrics(u, up)
+    m["max_T"] = max(r["T"] for r in rr)
+    m["max_T_fine"] = max(r["T_fine"] for r in rr)
+    m["cases"] = len(rr)
+    m["solve_s"] = statistics.mean(r["solve_s"] for r in rr)
+    m["process_s"] = statistics.mean(r["process_s"] for r in rr)
+    return m
+
+
+def exponent(Ns, ts, Nmin=100):
+    x = np.array([n for n, t in zip(Ns, ts) if n >= Nmin and t > 0], dtype=float)
+    y = np.array([t for n, t in zip(Ns, ts) if n >= Nmin and t > 0], dtype=float)
+    if x.size < 2:
+        return float("nan")
+    return float(np.polyfit(np.log(x), np.log(y), 1)[0])
+
+
+def pareto(points):
+    """Non-dominated (time, error) points, sorted by time."""
+    pts = sorted(points, key=lambda p: (p[0], p[1]))
+    front, best = [], float("inf")
+    for p in pts:
+        if p[1] < best:
+            front.append(p)
+            best = p[1]
+    return front
+
+
+def plot(settings, dem_wall, path, group_label):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axs = plt.subplots(1, 3, figsize=(15, 4.6))
+    for ax, tkey, ekey, title in ((axs[0], "solve_s", "T", "T against DEM, in-process solve time"),
+                                  (axs[1], "process_s", "T", "T against DEM, whole-process time"),
+                                  (axs[2], "solve_s", "T_fine", "T against the finest solution (N = 1e4)")):
+        pts = []
+        Nmax = max(k[2] for k in settings)
+        for (model, mesh, N), m in settings.items():
+            if ekey != "T" and N == Nmax:
+                continue            # the reference itself
+            e = m[ekey if ekey == "T" else "T_fine_pooled"]
+            if not (e == e):
+                continue
+            ax.plot(m[tkey], max(e, 1e-7), MARK[mesh], color=COLORS[model], mfc="none" if mesh == "uniform" else None,
+                    ms=5)
+            pts.append((m[tkey], max(e, 1e-7), f"{model} {mesh} N={N}"))
+        if ekey == "T":
+            fr = pareto(pts)
+            ax.plot([p[0] for p in fr], [p[1] for p in fr], "k-", lw=1, alpha=0.6, label="Pareto front")
+            if dem_wall:
+                ax.axvline(dem_wall, color="0.3", ls="--", lw=1)
+                ax.text(dem_wall, 0.5, "DEM wall time (the reference, T = 0) ", fontsize=7,
+                        va="center", ha="right", rotation=90, transform=ax.get_xaxis_transform())
+            ax.axhline(0.1, color="0.5", ls=":", lw=1, label="T = 0.1")
+            ax.set_ylim(0.01, 1)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("wall time per case [s]")
+        ax.set_ylabel(ekey.replace("_fine", " (vs finest)"))
+        ax.set_title(title, fontsize=9)
+    for model, c in COLORS.items():
+        if any(k[0] == model for k in settings):
+            axs[0].plot([], [], "s", color=c, label=model)
+    axs[0].plot([], [], "o", mfc="none", color="k", label="uniform mesh")
+    axs[0].plot([], [], "s", color="k", label="surface-graded mesh")
+    axs[0].legend(fontsize=7, loc="lower left")
+    fig.suptitle(f"Accuracy against cost, ngfColumn N = 10 ... 1e4 ({group_label}); "
+                 "DEM wall time from the reference data", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def plot_cases(rows, cases, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    names = sorted({r["case"] for r in rows})
+    nc = min(4, len(names))
+    nr = (len(names) + nc - 1)//nc
+    fig, axs = plt.subplots(nr, nc, figsize=(3.6*nc, 3.2*nr), squeeze=False)
+    for ax, n in zip(axs.flat, names):
+        for model in COLORS:
+            for mesh in MESHES:
+                rr = sorted([r for r in rows if r["case"] == n and r["model"] == model and r["mesh"] == mesh
+                             and "T" in r], key=lambda r: r["N"])
+                if rr:
+                    ax.plot([r["solve_s"] for r in rr], [max(r["T"], 1e-7) for r in rr],
+                            "-" + MARK[mesh], color=COLORS[model], ms=3, lw=0.8,
+                            mfc="none" if mesh == "uniform" else None)
+        ax.axhline(0.1, color="0.5", ls=":", lw=1)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(f"{n} (DEM {cases[n].wall_s:.0f} s)", fontsize=8)
+        ax.set_xlabel("solve time [s]", fontsize=8)
+        ax.set_ylabel("T vs DEM", fontsize=8)
+    for ax in list(axs.flat)[len(names):]:
+        ax.axis("off")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--ci", action="store_true")
+    ap.add_argument("--out", default=HERE)
+    ap.add_argument("--data", default=dv.DEM_DATA)
+    ap.add_argument("--cases", default="*", help="case names: comma-separated globs")
+    ap.add_argument("--set", default="own", choices=("own", "table1"), help="coefficient set (default own)")
+    ap.add_argument("--proc-repeats", type=int, default=None, help="whole-process repeats (default 3; ci 0)")
+    ap.add_argument("--chute2D", action="store_true", help="also rockIceFoam's chute2D (10-160 cells)")
+    args = ap.parse_args()
+    if args.proc_repeats is None:
+        args.proc_repeats = 0 if args.ci else 3
+    t0 = time.perf_counter()
+    mach = dv.machine()
+    allc = dv.load_cases(args.data)
+    fits = dv.own_fits(allc)
+    cl = [c for c in dv.load_cases(args.data, args.cases) if c.flowing]
+    if not cl:
+        sys.exit(f"no flowing DEM case in {args.data}")
+    cases = {c.name: c for c in cl}
+    Ns = N_CI if args.ci else N_FULL
+    tmp = tempfile.mkdtemp(prefix="accuracyCost.")
+    rows, notes = [], set()
+    try:
+        for c in cl:
+            print(f"{c.name}: {c.describe()}", flush=True)
+            rr, nn = study_case(c, fits, args.set, Ns, tmp, args.ci, args.proc_repeats)
+            notes |= set(nn)
+            for r in rr:
+                if "T" in r:
+                    print(f"    {r['model']:8s} {r['mesh']:13s} N {r['N']:6d}: T {r['T']:.4f} "
+                          f"T_fine {r['T_fine']:.2e} solve {r['solve_s']*1e6:9.1f} us", flush=True)
+            rows += rr
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    chute = dv.chute2D_available()
+
+    mix = [c for c in cl if c.species == "mixture"]
+    sel, group = ((lambda c: c.species == "mixture"), f"{len(mix)} mixture cases") if mix else \
+        ((lambda c: True), f"{len(cl)} flowing cases, no mixture yet")
+    settings = {}
+    for model in COLORS:
+        for mesh in MESHES:
+            for N in Ns:
+                m = pooled(rows, cases, model, mesh, N, sel)
+                if m:
+                    # pooled T against the finest solution
+                    rr = [r for r in rows if r["model"] == model and r["mesh"] == mesh and r["N"] == N
+                          and "u_pred" in r and sel(cases[r["case"]])]
+                    fine = {r["case"]: next(q for q in rows if q["case"] == r["case"] and q["model"] == model
+                                            and q["mesh"] == mesh and q["N"] == max(Ns))["u_pred"] for r in rr}
+                    fm = dv.metrics(np.concatenate([fine[r["case"]] for r in rr]),
+                                    np.concatenate([r["u_pred"] for r in rr]))
+                    m["T_fine_pooled"], m["RMSLE_fine_pooled"] = fm["T"], fm["RMSLE"]
+                    settings[(model, mesh, N)] = m
+    dem_walls = [c.wall_s for c in cl if sel(c) and math.isfinite(c.wall_s)]
+    dem_wall = statistics.mean(dem_walls) if dem_walls else float("nan")
+    dem_core_s = statistics.mean([c.wall_s*c.cores for c in cl if sel(c)]) if dem_walls else float("nan")
+
+    # cost growth exponents (median over cases of the solve time)
+    expo = {}
+    for model in COLORS:
+        for mesh in MESHES:
+            ts = []
+            for N in Ns:
+                v = [r["solve_s"] for r in rows if r["model"] == model and r["mesh"] == mesh and r["N"] == N]
+                ts.append(statistics.median(v) if v else float("nan"))
+            if all(math.isfinite(t) for t in ts):
+                expo[(model, mesh)] = {"Ns": Ns, "solve_s": ts, "exponent_N>=100": exponent(Ns, ts, 100),
+                                       "exponent_all": exponent(Ns, ts, 0)}
+
+    # cheapest setting reaching T <= 0.1 (pooled, and in every case)
+    def cheapest(key, crit):
+        ok = [(m[key], k, m) for k, m in settings.items() if crit(m)]
+        return min(ok, key=lambda x: x[0]) if ok else None
+    ch = {
+        "pooled_solve": cheapest("solve_s", lambda m: m["T"] <= 0.1),
+        "pooled_process": cheapest("process_s", lambda m: m["T"] <= 0.1),
+        "every_case_solve": cheapest("solve_s", lambda m: m["max_T"] <= 0.1),
+        "every_case_process": cheapest("process_s", lambda m: m["max_T"] <= 0.1),
+    }
+    os.makedirs(os.path.join(args.out, "plots"), exist_ok=True)
+    plot(settings, dem_wall, os.path.join(args.out, "plots", "pareto.png"), group)
+    plot_cases(rows, cases, os.path.join(args.out, "plots", "cases.png"))
+
+    L = []
+    w = L.append
+    w("# validation/accuracyCost: what accuracy costs in time")
+    w("")
+    w("Generated by `validation/accuracyCost/run` (`accuracyCost.py`; do not edit by hand) from the "
+      f"flowing DEM cases in `validation/dem/data/` ({len(cl)} now: {', '.join(cases)}). Re-run after "
+      "new DEM cases land. `--ci --out DIR` is the reduced check (N = 10, 100, 1000, no repeats).")
+    w("")
+    w(f"Machine: {mach['cpu']}, {mach['cores']} cores (lscpu), load average {mach['loadavg']:.2f} at start "
+      "(the DEM queue keeps one core busy). Times: ngfColumn's in-process solve, median of "
+      "max(5, min(2000, 2e5/N)) solves (`-benchmark`), and the whole process (median of "
+      f"{args.proc_repeats} runs, OpenFOAM start-up included); DEM: `wall_total_s` of the reference data "
+      f"(serial LIGGGHTS runs, cores = 1). Study wall time {time.perf_counter() - t0:.0f} s.")
+    w("")
+    w(f"Coefficients: `{args.set}` set of validation/profiles"
+      + (" (fallbacks: " + "; ".join(sorted(notes)) + ")" if notes else "") + "; phi = 0.6; the DEM's C_i(z).")
+    w("")
+    w(f"## Error against cost ({group}; errors pooled over their flowing layers)")
+    w("")
+    w("| model | mesh | N | T vs DEM | RMSLE vs DEM | worst-case T | T vs finest | RMSLE vs finest | "
+      "solve [us] | process [ms] | DEM / solve | DEM / process |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for (model, mesh, N), m in settings.items():
+        w(f"| {model} | {mesh} | {N} | {m['T']:.4f} | {m['RMSLE']:.3f} | {m['max_T']:.4f} | "
+          f"{m['T_fine_pooled']:.2e} | {m['RMSLE_fine_pooled']:.2e} | {m['solve_s']*1e6:.1f} | "
+          f"{m['process_s']*1e3:.0f} | {dem_wall/m['solve_s']:.2e} | {dem_wall/m['process_s']:.2e} |")
+    w(f"| DEM (reference) | - | {len(dem_walls)} runs | 0 | 0 | 0 | - | - | {dem_wall*1e6:.3g} | "
+      f"{dem_wall*1e3:.3g} | 1 | 1 |")
+    w("")
+    w(f"DEM: mean wall time {dem_wall:.0f} s per case ({dem_core_s:.0f} core-seconds). rockIceFoam 2D: "
+      + (chute[1] if not chute[0] else "available (driver: demValidation.run_chute2D)") + ".")
+    w("")
+    w("## Cost growth with N (ngfColumn, median solve time over the cases)")
+    w("")
+    w("| model | mesh | " + " | ".join(f"N={N}" for N in Ns) + " | exponent (N >= 100) | exponent (all N) |")
+    w("|---|---|" + "---|"*len(Ns) + "---|---|")
+    for (model, mesh), e in expo.items():
+        w(f"| {model} | {mesh} | " + " | ".join(f"{t*1e6:.1f} us" for t in e["solve_s"])
+          + f" | {e['exponent_N>=100']:.2f} | {e['exponent_all']:.2f} |")
+    w("")
+    w("The exponent is the slope of log(solve time) against log(N) (least squares); below N ~ 100 the "
+      "fixed cost of a solve (reading the concentration table, the mixture law per C_i) dominates. "
+      "The whole-process time is nearly flat in N: OpenFOAM's start-up dominates it.")
+    w("")
+    w("## Cheapest setting reaching T <= 0.1")
+    w("")
+    for key, lab in (("pooled_solve", "pooled T, by in-process solve time"),
+                     ("pooled_process", "pooled T, by whole-process time"),
+                     ("every_case_solve", "T in every case, by in-process solve time"),
+                     ("every_case_process", "T in every case, by whole-process time")):
+        c = ch[key]
+        if c is None:
+            ek = "T" if "pooled" in key else "max_T"
+            tk = "solve_s" if "solve" in key else "process_s"
+            # the cheapest of the settings within 1 % of the best error
+            emin = min(m[ek] for m in settings.values())
+            best = min(((k, m) for k, m in settings.items() if m[ek] <= 1.01*emin), key=lambda kv: kv[1][tk])
+            w(f"- {lab}: **no setting reaches it**; the cheapest within 1 % of the best error: "
+              f"{best[0][0]} {best[0][1]} N = {best[0][2]} with T = {best[1][ek]:.3f} "
+              "(the gap is the model's or the coefficients', not the resolution's: see T vs finest).")
+        else:
+            t, (model, mesh, N), m = c
+            tt = f"{t*1e6:.0f} us" if "solve" in key else f"{t*1e3:.0f} ms"
+            w(f"- {lab}: **{model}, {mesh}, N = {N}**: T = {m['T']:.3f} (worst case {m['max_T']:.3f}), "
+              f"{tt}, **{dem_wall/t:.2g} times cheaper than the DEM** ({dem_wall:.0f} s).")
+    w("")
+    w("## Plots")
+    w("")
+    w("- `plots/pareto.png`: T against wall time of every setting (pooled), the Pareto front, T = 0.1 and "
+      "the DEM's wall time; right: T against the finest solution (discretisation error).")
+    w("- `plots/cases.png`: T against solve time per case.")
+    w("")
+    open(os.path.join(args.out, "README.md"), "w").write("\n".join(L) + "\n")
+    res = {"machine": mach, "ci": args.ci, "set": args.set, "group": group, "dem_wall_mean_s": dem_wall,
+           "rows": [{k: v for k, v in r.items() if k != "u_pred"} for r in rows],
+           "settings": {f"{k[0]} | {k[1]} | {k[2]}": v for k, v in settings.items()},
+           "exponents": {f"{k[0]} | {k[1]}": v for k, v in expo.items()},
+           "cheapest": {k: (None if v is None else {"time_s": v[0], "setting": list(v[1]),
+                                                    "T": v[2]["T"], "max_T": v[2]["max_T"],
+                                                    "dem_over_time": dem_wall/v[0]})
+                        for k, v in ch.items()}}
+    json.dump(res, open(os.path.join(args.out, "results.json"), "w"), indent=1,
+              default=lambda o: o.tolist() if isinstance(o, np.ndarray) else float(o))
+    print(f"wrote {os.path.join(dv.rel(args.out), 'README.md')} ({time.perf_counter() - t0:.1f} s)")
+
+
+if __name__ == "__main__":
+    main()
