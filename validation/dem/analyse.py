@@ -147,7 +147,7 @@ def main():
         t1 = TABLE1.get(round(mc, 3))
         ax.plot(I, mu, "x", color=col, label="%s DEM (%d cases)" % (sp, len(sel)))
         fit = (float("nan"),) * 3
-        if len(sel) >= 2 and len(I) >= 4:
+        if len(sel) >= 3 and len(I) >= 6:
             try:
                 fit, _ = curve_fit(muI, I, mu, p0=t1 if t1 else (0.3, 0.6, 0.3),
                                    bounds=([0, 0, 1e-4], [2, 3, 10]))
@@ -162,6 +162,17 @@ def main():
             sp, mc, len(sel), fit[0], fit[1], fit[2], *(("%.3f" % v) for v in (t1 or (float("nan"),) * 3)),
             "%+.3f" % (fit[0] - t1[0]) if t1 and np.isfinite(fit[0]) else "n/a"))
     ax.set_xscale("log")
+    out += ["", "(a fit needs at least three flowing angles; n/a until then)", "",
+            "Each case against Table 1's law at its own bulk I:", "",
+            "| case | theta | mean bulk I | mean bulk mu | Table 1 mu(I) | DEM - Table 1 |", "|---|---|---|---|---|---|"]
+    for c in cases:
+        if c["params.Ci"] not in (0.0, 1.0) or not c["_u_s"] > 0.05:
+            continue
+        b = bulk(c)
+        Ib, mb = np.nanmean(c["p"]["I"][b]), np.nanmean(c["p"]["mu"][b])
+        t1 = TABLE1.get(round(c["params.mu_rr"] if c["params.Ci"] == 0 else c["params.mu_ii"], 3))
+        mt = muI(Ib, *t1) if t1 else float("nan")
+        out.append("| %s | %g | %.4f | %.4f | %.4f | %+.4f |" % (c["name"], c["params.theta"], Ib, mb, mt, mb - mt))
     ax.set_xlabel("I")
     ax.set_ylabel("mu = tau/P")
     ax.legend(fontsize=7)
