@@ -215,6 +215,19 @@ def main():
                 c["name"], c["demProfiles.dCOM_over_fin_window"], ts, ts / c["tau_s"], *rms))
             for ax, k in zip(axs, ("f_rr", "f_ii", "f_ri")):
                 ax.plot(p["C_i"][b], p[k][b], "o", ms=3, label=c["name"])
+        fig2, ax2 = plt.subplots(figsize=(5, 3.5))
+        for c in mix:
+            ts = c["ts"]
+            ax2.plot(ts["t"] / c["tau_s"], ts["dCOM_over_fin"], "-", lw=1, label=c["name"])
+            tsg = c.get("t_seg_s")
+            if tsg not in (None, ""):
+                ax2.axvline(float(tsg) / c["tau_s"], ls=":", lw=0.8, color=ax2.lines[-1].get_color())
+        ax2.set_xlabel("t / sqrt(H/g)")
+        ax2.set_ylabel("dCOM / dCOM_fin")
+        ax2.legend(fontsize=6)
+        fig2.tight_layout()
+        fig2.savefig(os.path.join(PLOTS, "segregation.png"), dpi=110)
+        plt.close(fig2)
         Cg = np.linspace(0.01, 0.99, 99)
         for R in sorted(set(c["params.R"] for c in mix)):
             q = contact_probs(Cg, R, 0.005)
@@ -228,7 +241,7 @@ def main():
         fig.savefig(os.path.join(PLOTS, "contact_fractions.png"), dpi=110)
         plt.close(fig)
         out.append("")
-        out.append("Plot: `plots/contact_fractions.png`.")
+        out.append("Plots: `plots/contact_fractions.png`, `plots/segregation.png` (dotted: t_seg).")
         out.append("")
 
     # ---- velocity profiles
