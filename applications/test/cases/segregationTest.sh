@@ -7,6 +7,9 @@
 #     files are written, t_seg is reported;
 #   - bad closure input: an error naming the key, exit non-zero, nothing
 #     written;
+#   - rockIceFoam with segregation sizeDensity (libgranularSegregation) on
+#     the 2D chute wellMixed case (R = 0.7, C_i = 0.5, 20 deg, 3 s): the ice
+#     volume int(alpha C_i) is conserved, C_i stays in [0, 1], ice rises.
 # The unit tests of the closures and of the 1D solver are Test-segregation.
 #------------------------------------------------------------------------------
 . "$(dirname "$0")/testFunctions.sh"
@@ -67,6 +70,53 @@ then
     pass "negative endTime rejected, naming the key"
 else
     fail "negative endTime"; tail -5 "$b/log"
+fi
+
+# --- rockIceFoam 2D with sizeDensity ------------------------------------------
+if command -v rockIceFoam >/dev/null 2>&1 \
+&& [ -f "$FOAM_USER_LIBBIN/libgranularSegregation.so" ]
+then
+    f="$(copyCase "$ROCKICE_PROJECT/tutorials/chute2D/wellMixed")"
+    setEntry "$f/constant/granularProperties" segregation sizeDensity
+    setEntry "$f/constant/granularProperties" sizeDensityCoeffs "{ }"
+    setEntry "$f/system/controlDict" libs '("libgranularSegregation.so")'
+    setEntry "$f/system/controlDict" endTime 3
+    setEntry "$f/system/fvSchemes" "divSchemes/div(phiSeg,Ci)" "Gauss upwind"
+    (
+        cd "$f" && rm -rf 0 && cp -r 0.orig 0 \
+        && blockMesh > log.blockMesh 2>&1 && setFields > log.setFields 2>&1 \
+        && rockIceFoam > log.rockIceFoam 2>&1
+    )
+    if [ $? -eq 0 ] && grep -q "Segregation sizeDensity" "$f/log.rockIceFoam"
+    then
+        pass "rockIceFoam runs with segregation sizeDensity (chute2D wellMixed, 3 s)"
+        "$PY" - "$f" "$CASES" <<'PYEOF' && pass "2D: ice volume conserved, C_i bounded, ice rises" || fail "2D conservation / boundedness / direction"
+import sys, os, numpy as np
+sys.path.insert(0, sys.argv[2])
+from foamFields import internal_field
+case = sys.argv[1]
+times = sorted((d for d in os.listdir(case) if d.replace(".", "").isdigit()), key=float)
+n = 48; z = (np.arange(n) + 0.5) * 0.12 / n     # blockMesh (1 1 48), 0.12 m
+def state(t):
+    a = internal_field(f"{case}/{t}/alpha.granular") * np.ones(n)
+    c = internal_field(f"{case}/{t}/Ci") * np.ones(n)
+    return a, c
+a0, c0 = state(times[0]); a1, c1 = state(times[-1])
+v0, v1 = (a0 * c0).sum(), (a1 * c1).sum()
+com = lambda a, c: (a * c * z).sum() / (a * c).sum()
+comr = lambda a, c: (a * (1 - c) * z).sum() / (a * (1 - c)).sum()
+g = a1 > 0.5
+rel = abs(v1 - v0) / v0
+d0 = com(a0, c0) - comr(a0, c0); d1 = com(a1, c1) - comr(a1, c1)
+print(f"  t = {times[-1]} s: ice volume change {rel:.2e} (relative), C_i in [{c1[g].min():.4f}, {c1[g].max():.4f}], COM_i - COM_r {d0:.2e} -> {d1:.4e} m")
+ok = rel < 1e-6 and c1[g].min() > -1e-6 and c1[g].max() < 1 + 1e-6 and d1 > d0 + 1e-4
+sys.exit(0 if ok else 1)
+PYEOF
+    else
+        fail "rockIceFoam with sizeDensity"; tail -5 "$f/log.rockIceFoam"
+    fi
+else
+    echo "SKIP  rockIceFoam or libgranularSegregation not built"
 fi
 
 finish

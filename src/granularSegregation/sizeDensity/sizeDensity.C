@@ -1,0 +1,252 @@
+#include "sizeDensity.H"
+#include "inputError.H"
+#include "addToRunTimeSelectionTable.H"
+#include "fvcGrad.H"
+#include "fvmDiv.H"
+#include "fvmLaplacian.H"
+#include "uniformDimensionedFields.H"
+#include "IOdictionary.H"
+
+namespace Foam
+{
+namespace segregationModels
+{
+    defineTypeNameAndDebug(sizeDensity, 0);
+    addToRunTimeSelectionTable(segregationModel, sizeDensity, dictionary);
+}
+}
+
+
+namespace
+{
+
+//- Species d and rho from constant/granularProperties (registered by the
+//  solver, or read here)
+Foam::dictionary granularDict(const Foam::fvMesh& mesh)
+{
+    using namespace Foam;
+    if (mesh.foundObject<IOdictionary>("granularProperties"))
+    {
+        return mesh.lookupObject<IOdictionary>("granularProperties");
+    }
+    return IOdictionary
+    (
+        IOobject
+        (
+            "granularProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+}
+
+} // End anonymous namespace
+
+
+void Foam::segregationModels::sizeDensity::readCoeffs(const dictionary& coeffs)
+{
+    closure_ = granularCore::segregationClosure();
+    closure_.CS = coeffs.getOrDefault<scalar>("CS", closure_.CS);
+    closure_.CD = coeffs.getOrDefault<scalar>("CD", closure_.CD);
+    closure_.A = coeffs.getOrDefault<scalar>("A", closure_.A);
+    closure_.kappa = coeffs.getOrDefault<scalar>("kappa", closure_.kappa);
+    closure_.frictionFactor =
+        coeffs.getOrDefault<scalar>("frictionFactor", closure_.frictionFactor);
+    try
+    {
+        closure_.validate("");
+    }
+    catch (const granularCore::inputError& e)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Bad segregation coefficient " << e.key().substr(1).c_str()
+            << " in " << coeffs.name() << ": " << e.what() << nl
+            << exit(FatalIOError);
+    }
+    UName_ = coeffs.getOrDefault<word>("U", "U");
+
+    const fvMesh& mesh = alpha_.mesh();
+    if (coeffs.found("direction"))
+    {
+        up_ = coeffs.get<vector>("direction");
+    }
+    else if (mesh.foundObject<uniformDimensionedVectorField>("g"))
+    {
+        up_ = -mesh.lookupObject<uniformDimensionedVectorField>("g").value();
+    }
+    else if (mesh.time().foundObject<uniformDimensionedVectorField>("g"))
+    {
+        // v1912 registers gravity (meshObjects::gravity) on the Time
+        up_ = -mesh.time().lookupObject<uniformDimensionedVectorField>("g").value();
+    }
+    else
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "No entry direction in " << coeffs.name()
+            << " and no gravity g registered to take it from" << nl
+            << exit(FatalIOError);
+    }
+    if (mag(up_) < VSMALL)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "The segregation direction is zero (direction or g) in "
+            << coeffs.name() << nl << exit(FatalIOError);
+    }
+    up_ /= mag(up_);
+
+    const dictionary props(granularDict(mesh));
+    const dictionary& sp = props.subDict("species");
+    rock_.d = sp.subDict("rock").get<scalar>("d");
+    rock_.rho = sp.subDict("rock").get<scalar>("rho");
+    ice_.d = sp.subDict("ice").get<scalar>("d");
+    ice_.rho = sp.subDict("ice").get<scalar>("rho");
+    try
+    {
+        rock_.validate("species.rock");
+        ice_.validate("species.ice");
+    }
+    catch (const granularCore::inputError& e)
+    {
+        FatalIOErrorInFunction(sp)
+            << "Bad " << e.key().c_str() << " in " << props.name() << ": "
+            << e.what() << nl << exit(FatalIOError);
+    }
+}
+
+
+Foam::segregationModels::sizeDensity::sizeDensity
+(
+    const dictionary& coeffs,
+    const volScalarField& alpha,
+    const volScalarField& Ci
+)
+:
+    segregationModel(coeffs, alpha, Ci),
+    UName_("U"),
+    up_(0, 0, 1),
+    phiQ_
+    (
+        IOobject("phiSeg", alpha.time().timeName(), alpha.mesh()),
+        alpha.mesh(),
+        dimensionedScalar(dimVolume/dimTime, Zero)
+    ),
+    alphaD_
+    (
+        IOobject("alphaDSeg", alpha.time().timeName(), alpha.mesh()),
+        alpha.mesh(),
+        dimensionedScalar(dimArea/dimTime, Zero)
+    )
+{
+    readCoeffs(coeffs);
+    Info<< "Segregation sizeDensity: CS " << closure_.CS << ", CD "
+        << closure_.CD << ", A " << closure_.A << ", kappa " << closure_.kappa
+        << ", frictionFactor " << closure_.frictionFactor << ", up " << up_
+        << nl;
+}
+
+
+void Foam::segregationModels::sizeDensity::correct()
+{
+    const fvMesh& mesh = alpha_.mesh();
+    const volVectorField& U = mesh.lookupObject<volVectorField>(UName_);
+    const volScalarField gammaDot(sqrt(2.0)*mag(symm(fvc::grad(U))));
+
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const surfaceVectorField& Sf = mesh.Sf();
+
+    auto faceValues = [&](scalar aA, scalar aB, scalar cA, scalar cB,
+        scalar gA, scalar gB, const vector& S, scalar& q, scalar& aD)
+    {
+        const scalar alphaF = min(max(min(aA, aB), scalar(0)), scalar(1));
+        const scalar Cf = min(max(0.5*(cA + cB), scalar(0)), scalar(1));
+        const scalar gd = 0.5*(gA + gB);
+        q = alphaF*gd*closure_.length(rock_, ice_, Cf)*(up_ & S);
+        aD = alphaF*closure_.diffusivity(rock_, ice_, Cf, gd);
+    };
+
+    scalarField& q = phiQ_.primitiveFieldRef();
+    scalarField& aD = alphaD_.primitiveFieldRef();
+    forAll(own, f)
+    {
+        const label a = own[f], b = nei[f];
+        faceValues
+        (
+            alpha_[a], alpha_[b], Ci_[a], Ci_[b], gammaDot[a], gammaDot[b],
+            Sf[f], q[f], aD[f]
+        );
+    }
+
+    forAll(mesh.boundary(), patchi)
+    {
+        fvsPatchScalarField& qp = phiQ_.boundaryFieldRef()[patchi];
+        fvsPatchScalarField& dp = alphaD_.boundaryFieldRef()[patchi];
+        const fvPatchScalarField& alphaP = alpha_.boundaryField()[patchi];
+        if (alphaP.coupled())
+        {
+            const scalarField aA(alphaP.patchInternalField());
+            const scalarField aB(alphaP.patchNeighbourField());
+            const scalarField cA(Ci_.boundaryField()[patchi].patchInternalField());
+            const scalarField cB(Ci_.boundaryField()[patchi].patchNeighbourField());
+            const scalarField gA(gammaDot.boundaryField()[patchi].patchInternalField());
+            const scalarField gB(gammaDot.boundaryField()[patchi].patchNeighbourField());
+            const vectorField& S = Sf.boundaryField()[patchi];
+            forAll(qp, i)
+            {
+                faceValues(aA[i], aB[i], cA[i], cB[i], gA[i], gB[i], S[i], qp[i], dp[i]);
+            }
+        }
+        else
+        {
+            qp = 0;
+            dp = 0;
+        }
+    }
+}
+
+
+Foam::tmp<Foam::fvScalarMatrix>
+Foam::segregationModels::sizeDensity::divFlux(volScalarField& Ci) const
+{
+    // (1 - C_i) from the cell the flux goes into
+    const fvMesh& mesh = Ci.mesh();
+    surfaceScalarField phiSeg(phiQ_);
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    forAll(own, f)
+    {
+        const scalar q = phiSeg[f];
+        const scalar down = q >= 0 ? Ci[nei[f]] : Ci[own[f]];
+        phiSeg[f] = q*min(max(1 - down, scalar(0)), scalar(1));
+    }
+    forAll(mesh.boundary(), patchi)
+    {
+        fvsPatchScalarField& qp = phiSeg.boundaryFieldRef()[patchi];
+        const fvPatchScalarField& Cp = Ci.boundaryField()[patchi];
+        if (Cp.coupled())
+        {
+            const scalarField cA(Cp.patchInternalField());
+            const scalarField cB(Cp.patchNeighbourField());
+            forAll(qp, i)
+            {
+                const scalar down = qp[i] >= 0 ? cB[i] : cA[i];
+                qp[i] *= min(max(1 - down, scalar(0)), scalar(1));
+            }
+        }
+    }
+
+    return
+        fvm::div(phiSeg, Ci, "div(phiSeg,Ci)")
+      - fvm::laplacian(alphaD_, Ci, "laplacian(DSeg,Ci)");
+}
+
+
+bool Foam::segregationModels::sizeDensity::read(const dictionary& coeffs)
+{
+    segregationModel::read(coeffs);
+    readCoeffs(coeffs);
+    return true;
+}

@@ -1,0 +1,120 @@
+/*---------------------------------------------------------------------------*\
+  rockIceFoam: granularSegregation
+
+Class
+    Foam::segregationModels::sizeDensity
+
+Description
+    Size-and-density segregation of the ice concentration with shear-
+    induced diffusion: the closures of granularCore::segregationClosure
+    (see segregationVelocity.H for every closure, its source and the status
+    of its coefficients):
+
+        F_seg = alpha gammaDot C_i (1 - C_i) S(C_i) e_up - alpha D grad(C_i),
+        D = A gammaDot dbar^2,
+
+    e_up the unit vector against gravity: the registry's g, which in
+    rockIceFoam's periodic inclined layers is the slope-normal part (the
+    periodic part is moved into a body force), so e_up is the layer normal;
+    or the entry direction. gammaDot = sqrt(2) |symm(grad U)|.
+
+    Discretisation (as in granularCore::segregatingColumn): on each face
+    between cells a and b, with q = alpha_f gammaDot_f S(C_f) (e_up . S_f),
+    the flux is q C_up (1 - C_down) (up/down in the direction of q): the
+    upwinded C_i with fvm::div (scheme "div(phiSeg,Ci)", to be upwind for
+    boundedness) and (1 - C_i) from the downwind cell, explicit. alpha_f is
+    the smaller of the two cells' granular fractions, so nothing segregates
+    into air; there is no segregation flux through non-coupled boundaries.
+    Diffusion: fvm::laplacian(alpha_f D_f, C_i) (zero flux through walls
+    with a zeroGradient C_i).
+
+    Species diameters and densities come from species { rock {d; rho;}
+    ice {d; rho;} } of constant/granularProperties.
+
+Usage
+    \verbatim
+    // constant/granularProperties
+    segregation sizeDensity;
+    sizeDensityCoeffs
+    {
+        CS      0.26;     // size coefficient
+        CD      0.081;    // density coefficient
+        A       0.042;    // diffusion
+        kappa   0;        // concentration asymmetry of the size flux
+        frictionFactor 1; // size term scaling by contact friction
+        // direction (0 0 1);  // default: -g/|g|
+        // U       U;
+    }
+    // system/controlDict
+    libs ("libgranularSegregation.so");
+    \endverbatim
+
+SourceFiles
+    sizeDensity.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef segregationModels_sizeDensity_H
+#define segregationModels_sizeDensity_H
+
+#include "segregationModel.H"
+#include "segregationVelocity.H"
+
+namespace Foam
+{
+namespace segregationModels
+{
+
+class sizeDensity
+:
+    public segregationModel
+{
+    granularCore::segregationClosure closure_;
+    granularCore::species rock_, ice_;
+    word UName_;
+
+    //- Unit vector of the segregation (up)
+    vector up_;
+
+    //- Face velocity flux of the segregation q (without C (1 - C)) and the
+    //  face diffusivity alpha_f D_f, updated by correct()
+    mutable surfaceScalarField phiQ_;
+    mutable surfaceScalarField alphaD_;
+
+    void readCoeffs(const dictionary& coeffs);
+
+public:
+
+    TypeName("sizeDensity");
+
+    sizeDensity
+    (
+        const dictionary& coeffs,
+        const volScalarField& alpha,
+        const volScalarField& Ci
+    );
+
+    virtual ~sizeDensity() = default;
+
+    virtual bool active() const
+    {
+        return true;
+    }
+
+    virtual void correct();
+
+    virtual tmp<fvScalarMatrix> divFlux(volScalarField& Ci) const;
+
+    virtual bool read(const dictionary& coeffs);
+
+    //- The closure (for tests and reports)
+    const granularCore::segregationClosure& closure() const noexcept
+    {
+        return closure_;
+    }
+};
+
+} // End namespace segregationModels
+} // End namespace Foam
+
+#endif
