@@ -4,8 +4,11 @@
 #include "fvcGrad.H"
 #include "fvmDiv.H"
 #include "fvmLaplacian.H"
+#include "fvcSnGrad.H"
 #include "uniformDimensionedFields.H"
 #include "IOdictionary.H"
+#include "Time.H"
+#include "PstreamReduceOps.H"
 
 namespace Foam
 {
@@ -205,15 +208,41 @@ void Foam::segregationModels::sizeDensity::correct()
             dp = 0;
         }
     }
+
+    // Stability of the explicit flux(): Courant number of the segregation
+    // and diffusion number, on the internal faces
+    const scalar dt = mesh.time().deltaTValue();
+    const surfaceScalarField& deltaCoeffs = mesh.deltaCoeffs();
+    const scalarField& magSf = mesh.magSf();
+    scalar co = 0, di = 0;
+    forAll(own, f)
+    {
+        co = max(co, 2*mag(q[f])/magSf[f]*deltaCoeffs[f]*dt);
+        di = max(di, 2*aD[f]*sqr(deltaCoeffs[f])*dt);
+    }
+    reduce(co, maxOp<scalar>());
+    reduce(di, maxOp<scalar>());
+    if (co > 1 || di > 1)
+    {
+        WarningInFunction
+            << "segregation sizeDensity: time step " << dt << " s exceeds the"
+            << " explicit limits (segregation Courant " << co
+            << ", diffusion number " << di << "; both must stay below 1)"
+            << endl;
+    }
 }
 
 
-Foam::tmp<Foam::fvScalarMatrix>
-Foam::segregationModels::sizeDensity::divFlux(volScalarField& Ci) const
+Foam::tmp<Foam::surfaceScalarField>
+Foam::segregationModels::sizeDensity::upwindedVelocityFlux
+(
+    const volScalarField& Ci
+) const
 {
     // (1 - C_i) from the cell the flux goes into
     const fvMesh& mesh = Ci.mesh();
-    surfaceScalarField phiSeg(phiQ_);
+    tmp<surfaceScalarField> tphi(new surfaceScalarField("phiSeg", phiQ_));
+    surfaceScalarField& phiSeg = tphi.ref();
     const labelUList& own = mesh.owner();
     const labelUList& nei = mesh.neighbour();
     forAll(own, f)
@@ -237,10 +266,57 @@ Foam::segregationModels::sizeDensity::divFlux(volScalarField& Ci) const
             }
         }
     }
+    return tphi;
+}
 
+
+Foam::tmp<Foam::fvScalarMatrix>
+Foam::segregationModels::sizeDensity::divFlux(volScalarField& Ci) const
+{
+    const surfaceScalarField phiSeg(upwindedVelocityFlux(Ci));
     return
         fvm::div(phiSeg, Ci, "div(phiSeg,Ci)")
       - fvm::laplacian(alphaD_, Ci, "laplacian(DSeg,Ci)");
+}
+
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::segregationModels::sizeDensity::flux() const
+{
+    const fvMesh& mesh = Ci_.mesh();
+    const surfaceScalarField phiSeg(upwindedVelocityFlux(Ci_));
+
+    // C_i from the cell the flux comes from
+    tmp<surfaceScalarField> tF(new surfaceScalarField("FSeg", phiSeg));
+    surfaceScalarField& F = tF.ref();
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    forAll(own, f)
+    {
+        F[f] *= phiSeg[f] >= 0 ? Ci_[own[f]] : Ci_[nei[f]];
+    }
+    forAll(mesh.boundary(), patchi)
+    {
+        fvsPatchScalarField& Fp = F.boundaryFieldRef()[patchi];
+        const fvPatchScalarField& Cp = Ci_.boundaryField()[patchi];
+        if (Cp.coupled())
+        {
+            const scalarField cA(Cp.patchInternalField());
+            const scalarField cB(Cp.patchNeighbourField());
+            forAll(Fp, i)
+            {
+                Fp[i] *= Fp[i] >= 0 ? cA[i] : cB[i];
+            }
+        }
+        else
+        {
+            Fp = 0;
+        }
+    }
+
+    // Shear-induced diffusion (alphaD_ is zero on non-coupled patches)
+    F -= alphaD_*fvc::snGrad(Ci_)*mesh.magSf();
+    return tF;
 }
 
 

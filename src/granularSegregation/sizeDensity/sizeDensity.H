@@ -59,6 +59,7 @@ SourceFiles
 
 #include "segregationModel.H"
 #include "segregationVelocity.H"
+#include "fvMatrices.H"
 
 namespace Foam
 {
@@ -83,6 +84,10 @@ class sizeDensity
 
     void readCoeffs(const dictionary& coeffs);
 
+    //- The advective face flux q (1 - C_down) (C_up follows from the
+    //  upwind interpolation of the caller)
+    tmp<surfaceScalarField> upwindedVelocityFlux(const volScalarField& Ci) const;
+
 public:
 
     TypeName("sizeDensity");
@@ -103,7 +108,17 @@ public:
 
     virtual void correct();
 
+    //- div(F_seg) as a matrix for C_i: upwinded C_i implicit, diffusion
+    //  implicit (the segregationModel interface of an implicit C_i
+    //  equation)
     virtual tmp<fvScalarMatrix> divFlux(volScalarField& Ci) const;
+
+    //- F_seg through the faces [m3/s], explicit: q C_up (1 - C_down)
+    //  - alpha_f D_f snGrad(C_i) |S_f| (the interface of an explicit,
+    //  conservative alpha C_i update). Stable for a time step below
+    //  dz/(2 max|q/|S_f||) and dz^2/(2 max D); correct() warns when the
+    //  current step exceeds them.
+    virtual tmp<surfaceScalarField> flux() const;
 
     virtual bool read(const dictionary& coeffs);
 
