@@ -1,0 +1,563 @@
+#!/usr/bin/python3
+"""Predicted segregation against the DEM (issue 6).
+
+For every mixture case in validation/dem/data (0 < C_i < 1), segregatingColumn
+runs the 1D transient segregation from the same well-mixed start (size-and-
+density closures of granularCore, shear rate of the steady NGF column re-
+solved on the current C_i) for the DEM's simulated time, and is compared with
+the DEM on
+
+  - the final Delta COM / Delta COM_fin (mean over the DEM's averaging
+    window; the model's value at the same time),
+  - t_seg, the first time the rising species' centre of mass reaches 90 % of
+    its rise to the final level (the DEM runner's definition; both computed
+    here from the time series in the same way), in sqrt(H/g),
+  - the final u(z) over the flowing layers, model speed averaged over each
+    DEM slab, with RMSLE (Eq. B1, natural log) and Theil's T (Eq. B2) of
+    Cui et al. Appendix B, u in sqrt(gH).
+
+Writes README.md, results.json and plots/ (or into --out DIR).
+
+    segregation.py [--out DIR] [--data DIR] [--cases GLOB] [--nCells N]
+                   [--set KEY=VALUE ...] [--ci]
+
+--set overrides a closure coefficient (CS, CD, A, kappa, frictionFactor) for
+a sensitivity run; --ci runs the reduced check of ctest (a synthetic 'DEM'
+built from segregatingColumn itself: the pipeline must reproduce it exactly,
+and non-mixture cases must be skipped).
+"""
+import argparse
+import fnmatch
+import glob
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+import h5py
+import numpy as np
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
+
+# Table 1, gravity-driven fits, by contact friction
+TABLE1 = {0.01: (0.144, 0.44, 0.147), 0.05: (0.21, 0.548, 0.289),
+          0.1: (0.245, 0.60, 0.3), 0.6: (0.38, 0.74, 0.412)}
+CLOSURE_DEFAULTS = {"CS": 0.26, "CD": 0.081, "A": 0.042, "kappa": 0.0,
+                    "frictionFactor": 1.0}
+ZERO_SPEED = 1e-6     # sqrt(gH): a model speed of 0 in RMSLE
+
+
+def attr(a, key, default=None):
+    v = a.get(key, default)
+    if isinstance(v, bytes):
+        v = v.decode()
+    return v
+
+
+def law(mu_con):
+    k = min(TABLE1, key=lambda m: abs(m - mu_con))
+    if abs(k - mu_con) > 1e-9:
+        raise ValueError(f"no Table 1 law for contact friction {mu_con}")
+    return TABLE1[k]
+
+
+def t_seg(t, com_ice, com_rock, t_final_from=None):
+    """First t at which the rising species reaches 90 % of its rise to the
+    final level (mean over t >= t_final_from, else the last value)."""
+    t = np.asarray(t)
+    sel = t >= t_final_from if t_final_from is not None else np.arange(len(t)) == len(t) - 1
+    if not sel.any():
+        sel = np.arange(len(t)) == len(t) - 1
+    d_fin = np.mean(com_ice[sel] - com_rock[sel])
+    com = com_ice if d_fin >= 0 else com_rock
+    rise = com - com[0]
+    final = np.mean(com[sel]) - com[0]
+    if final <= 0:
+        return float("nan")
+    k = np.argmax(rise >= 0.9*final)
+    return float(t[k])
+
+
+def read_dem(path):
+    with h5py.File(path, "r") as f:
+        a = dict(f.attrs)
+        p = {k: attr(a, k) for k in a if k.startswith("params.")}
+        case = {
+            "name": os.path.splitext(os.path.basename(path))[0],
+            "path": path,
+            "Ci": float(p.get("params.Ci", float("nan"))),
+            "R": float(p.get("params.R", 1)),
+            "theta": float(p.get("params.theta")),
+            "mu_rr": float(p.get("params.mu_rr", 0.6)),
+            "mu_ii": float(p.get("params.mu_ii", 0.01)),
+            "mu_ri": float(p.get("params.mu_ri", 0.01)),
+            "dS": float(p.get("params.dS", 0.005)),
+            "rhoR": float(p.get("params.rhoR", 2500)),
+            "rhoI": float(p.get("params.rhoI", 1000)),
+            "g": float(p.get("params.g", 9.81)),
+            "H": float(attr(a, "demProfiles.H_m")),
+            "z_bed": float(attr(a, "demProfiles.z_bed_m")),
+            "steady": str(attr(a, "steady", "")),
+            "t_seg_runner": attr(a, "t_seg_s", ""),
+            "avg": (attr(a, "average.t_start"), attr(a, "average.t_end")),
+        }
+        ts = f["timeseries"]
+        case["ts"] = {k: np.array(ts[k]) for k in ("t", "com_ice", "com_rock", "dCOM_over_fin")}
+        pr = f["profiles"]
+        case["prof"] = {k: np.array(pr[k]) for k in ("z", "z_lo", "z_hi", "u", "C_i")}
+    return case
+
+
+def dem_final(case):
+    ts = case["ts"]
+    t0 = case["avg"][0]
+    try:
+        t0 = float(t0)
+    except (TypeError, ValueError):
+        t0 = None
+    if t0 is None or not np.any(ts["t"] >= t0):
+        t0 = ts["t"][-1] - 0.1*(ts["t"][-1] - ts["t"][0])
+    sel = ts["t"] >= t0
+    return float(np.mean(ts["dCOM_over_fin"][sel])), t0
+
+
+def write_case(case, tmp, closure, nCells, writeInterval):
+    d = os.path.join(tmp, case["name"])
+    os.makedirs(os.path.join(d, "constant"), exist_ok=True)
+    os.makedirs(os.path.join(d, "system"), exist_ok=True)
+    R, dS = case["R"], case["dS"]
+    dr = dS*max(R, 1.0)
+    di = dr/R
+    rr, ii, ri = law(case["mu_rr"]), law(case["mu_ii"]), law(case["mu_ri"])
+    coeffs = " ".join(f"{k} {v:.10g};" for k, v in closure.items())
+    head = "FoamFile { version 2.0; format ascii; class dictionary; object %s; }\n"
+    with open(os.path.join(d, "constant", "granularProperties"), "w") as f:
+        f.write(head % "granularProperties")
+        f.write(f"""rheology nonLocal;
+mixture contactProbability;
+segregation sizeDensity;
+phi 0.6;
+species {{ rock {{ d {dr:.10g}; rho {case['rhoR']:.10g}; }} ice {{ d {di:.10g}; rho {case['rhoI']:.10g}; }} }}
+muI
+{{
+    rockRock {{ mu1 {rr[0]}; mu2 {rr[1]}; I0 {rr[2]}; }}
+    iceIce   {{ mu1 {ii[0]}; mu2 {ii[1]}; I0 {ii[2]}; }}
+    rockIce  {{ mu1 {ri[0]}; mu2 {ri[1]}; I0 {ri[2]}; }}
+}}
+oneSpeciesCoeffs {{ species rock; }}
+nonLocalCoeffs {{ lambda 0.4; }}
+sizeDensityCoeffs {{ {coeffs} }}
+""")
+    with open(os.path.join(d, "system", "segregatingColumnDict"), "w") as f:
+        f.write(head % "segregatingColumnDict")
+        f.write(f"""theta {case['theta']:.10g};
+H {case['H']:.10g};
+g {case['g']:.10g};
+nCells {nCells};
+pressure lithostatic;
+initial {case['Ci']:.10g};
+segregation
+{{
+    endTime {case['ts']['t'][-1]:.10g};
+    maxDeltaT 0.05;
+    cfl 0.5;
+    shearInterval 1;
+    writeInterval {writeInterval:.10g};
+    shear column;
+}}
+""")
+    return d
+
+
+def read_csv(path):
+    lines = [l for l in open(path) if not l.startswith("#")]
+    names = lines[0].strip().split(",")
+    data = np.array([[float(x) for x in l.split(",")] for l in lines[1:] if l.strip()])
+    return {n: data[:, k] for k, n in enumerate(names)}
+
+
+def run_model(case, tmp, closure, nCells):
+    d = write_case(case, tmp, closure, nCells,
+                   writeInterval=max(case["ts"]["t"][-1]/2000, 1e-3))
+    t0 = time.time()
+    p = subprocess.run(["segregatingColumn", "-case", d, "-quiet"],
+                       capture_output=True, text=True)
+    wall = time.time() - t0
+    if p.returncode != 0:
+        return {"ok": False, "message": (p.stdout + p.stderr).strip().splitlines()[-3:],
+                "wall_s": wall}
+    out = os.path.join(d, "postProcessing", "segregatingColumn")
+    return {"ok": True, "ts": read_csv(os.path.join(out, "timeseries.csv")),
+            "prof": read_csv(os.path.join(out, "profile.csv")), "wall_s": wall,
+            "log": p.stdout}
+
+
+def slab_mean(z, u, lo, hi):
+    a, b = max(lo, z[0]), min(hi, z[-1])
+    if b <= a:
+        return 0.0
+    zz = np.linspace(a, b, 201)
+    return float(np.trapz(np.interp(zz, z, u), zz)/(b - a))
+
+
+def compare(case, model):
+    H, g = case["H"], case["g"]
+    tH, uH = math.sqrt(H/g), math.sqrt(g*H)
+    dem_d, t_avg = dem_final(case)
+    ts = case["ts"]
+    res = {
+        "case": case["name"], "R": case["R"], "Ci": case["Ci"], "theta": case["theta"],
+        "mu_ri": case["mu_ri"], "H": H, "steady": case["steady"],
+        "dem_dCOM": dem_d,
+        "dem_t_seg": t_seg(ts["t"], ts["com_ice"], ts["com_rock"], t_avg)/tH,
+        "dem_t_seg_runner": case["t_seg_runner"],
+        "ok": model["ok"],
+    }
+    if not model["ok"]:
+        res["message"] = model["message"]
+        return res
+    mts, mpr = model["ts"], model["prof"]
+    sel = mts["t"] >= t_avg
+    res["model_dCOM"] = float(np.mean(mts["dCOM_over_fin"][sel])) if sel.any() else float(mts["dCOM_over_fin"][-1])
+    res["model_t_seg"] = t_seg(mts["t"], mts["com_ice"], mts["com_rock"], t_avg)/tH
+    res["wall_s"] = model["wall_s"]
+
+    # u over the flowing layers, model slab-averaged
+    pr = case["prof"]
+    zc = pr["z"] - case["z_bed"]
+    flowing = (zc > 0) & (zc < H) & (pr["u"] > 0)
+    u_dem = pr["u"][flowing]/uH
+    u_mod = np.array([slab_mean(mpr["z"], mpr["u"], lo - case["z_bed"], hi - case["z_bed"])
+                      for lo, hi in zip(pr["z_lo"][flowing], pr["z_hi"][flowing])])/uH
+    res["layers"] = int(flowing.sum())
+    res["zero"] = int(np.sum(u_mod <= 0))
+    if flowing.sum() > 0:
+        um = np.maximum(u_mod, ZERO_SPEED)
+        res["RMSLE"] = float(np.sqrt(np.mean((np.log(u_dem) - np.log(um))**2)))
+        rms = lambda x: float(np.sqrt(np.mean(x**2)))
+        res["T"] = rms(u_dem - u_mod)/(rms(u_dem) + rms(u_mod))
+    res["_plot"] = {"zc": zc, "flowing": flowing, "u_dem": pr["u"]/uH, "Ci_dem": pr["C_i"],
+                    "u_mod_slab": u_mod, "tH": tH, "uH": uH}
+    return res
+
+
+def plot_case(case, model, res, path):
+    fig, ax = plt.subplots(1, 3, figsize=(13, 4))
+    H, tH, uH = case["H"], res["_plot"]["tH"], res["_plot"]["uH"]
+    ts = case["ts"]
+    ax[0].plot(ts["t"]/tH, ts["dCOM_over_fin"], "k-", lw=0.8, label="DEM")
+    ax[0].plot(model["ts"]["t"]/tH, model["ts"]["dCOM_over_fin"], "r-", label="model")
+    for v, c in ((res["dem_t_seg"], "k"), (res["model_t_seg"], "r")):
+        if np.isfinite(v):
+            ax[0].axvline(v, color=c, ls=":", lw=0.8)
+    ax[0].set_xlabel("t / sqrt(H/g)")
+    ax[0].set_ylabel("Delta COM / Delta COM_fin")
+    ax[0].legend()
+    zc = res["_plot"]["zc"]
+    ax[1].plot(res["_plot"]["Ci_dem"], zc/H, "ko", ms=4, label="DEM")
+    ax[1].plot(model["prof"]["Ci"], model["prof"]["zOverH"], "r-", label="model")
+    ax[1].set_xlim(-0.02, 1.02)
+    ax[1].set_ylim(0, 1.05)
+    ax[1].set_xlabel("C_i (final)")
+    ax[1].set_ylabel("z / H")
+    fl = res["_plot"]["flowing"]
+    ax[2].semilogx(res["_plot"]["u_dem"][fl], zc[fl]/H, "ko", ms=4, label="DEM")
+    ax[2].semilogx(np.maximum(model["prof"]["uOverSqrtGH"], 1e-6), model["prof"]["zOverH"],
+                   "r-", label="model")
+    ax[2].set_xlabel("u / sqrt(gH) (final)")
+    ax[2].set_ylim(0, 1.05)
+    ax[2].set_title(f"RMSLE {res.get('RMSLE', float('nan')):.2f}, T {res.get('T', float('nan')):.2f}")
+    fig.suptitle(f"{case['name']}: R {case['R']:g}, C_i {case['Ci']:g}, theta {case['theta']:g} deg, "
+                 f"mu_ri {case['mu_ri']:g}")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def f3(x):
+    try:
+        return "%.3f" % x if np.isfinite(x) else "n/a"
+    except TypeError:
+        return str(x)
+
+
+def f0(x):
+    try:
+        return "%.0f" % x if np.isfinite(x) else "n/a"
+    except TypeError:
+        return str(x)
+
+
+def write_readme(path, args, rows, skipped, closure, t_total, preds=None):
+    L = []
+    L.append("# validation/segregation: predicted segregation against the DEM\n")
+    L.append("Generated by `validation/segregation/run` (`segregation.py`; do not edit by hand). "
+             "Every number and plot comes from the DEM mixtures in `validation/dem/data/` "
+             f"({len(rows)} now) and segregatingColumn. Re-run the same command after new DEM cases land.\n")
+    L.append("```\nvalidation/segregation/run                      # this file, results.json, plots/\n"
+             "validation/segregation/run --set kappa=0.5 --out DIR   # a sensitivity run\n"
+             "validation/segregation/run --ci --out DIR       # the reduced check of ctest\n```\n")
+    L.append("## Method\n")
+    L.append("- Each DEM mixture gives a segregatingColumn case: its theta, H (= z_surface - z_bed of the DEM), "
+             "d_r = d_S max(R, 1), d_i = d_r/R, rho 2500/1000, Table 1 laws by contact friction "
+             "(rock-ice law by mu_ri), NGF (lambda 0.4), phi 0.6, lithostatic pressure, "
+             f"{args.nCells} cells; the well-mixed start C_i = the mean; run for the DEM's simulated time.")
+    L.append("- Closures (src/granularCore/segregationVelocity.H): "
+             + ", ".join(f"{k} = {v:g}" for k, v in closure.items())
+             + ". C_S and A: Schlick et al. 2015 / Fan et al. 2014; C_D: Xiao et al. 2016 (not verified); "
+               "kappa, frictionFactor: this project's parameters for the concentration asymmetry and the "
+               "contact friction (defaults: the published linear model unchanged).")
+    L.append("- Final Delta COM / Delta COM_fin: mean over the DEM's averaging window (the model's over the same "
+             "times). t_seg: first time the rising species reaches 90 % of its rise to that final level, "
+             "computed in the same way from both time series, in sqrt(H/g).")
+    L.append("- u(z): final profiles; flowing layers = DEM slab centre inside the layer with DEM u > 0; model "
+             f"u averaged over each slab; RMSLE (natural log; a model speed 0 counts as {ZERO_SPEED:g}) and "
+             "Theil's T of Cui et al. Appendix B, u in sqrt(gH).\n")
+    L.append("## Results\n")
+    if not rows:
+        L.append("No DEM mixture case has finished yet (validation/dem/data holds only single-phase cases: "
+                 + (", ".join(skipped) if skipped else "none") + "). The pipeline is checked by "
+                 "`run --ci` (ctest `case.segregationValidationTest`) on a synthetic case.\n")
+    else:
+        L.append("| case | R | C_i | theta | mu_ri | DEM steady | dCOM/dCOM_fin DEM | model | t_seg DEM | model | "
+                 "layers | RMSLE | T | model wall [s] |")
+        L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+        for r in rows:
+            if not r["ok"]:
+                L.append(f"| {r['case']} | {r['R']:g} | {r['Ci']:g} | {r['theta']:g} | {r['mu_ri']:g} | "
+                         f"{r['steady']} | {f3(r['dem_dCOM'])} | failed: {' '.join(r['message'])} | | | | | | |")
+                continue
+            L.append(f"| {r['case']} | {r['R']:g} | {r['Ci']:g} | {r['theta']:g} | {r['mu_ri']:g} | "
+                     f"{r['steady']} | {f3(r['dem_dCOM'])} | {f3(r['model_dCOM'])} | {f0(r['dem_t_seg'])} | "
+                     f"{f0(r['model_t_seg'])} | {r.get('layers', 0)} | {f3(r.get('RMSLE', float('nan')))} | "
+                     f"{f3(r.get('T', float('nan')))} | {r['wall_s']:.1f} |")
+        L.append("")
+        L.append("Plots: " + ", ".join(f"[{r['case']}](plots/{r['case']}.png)" for r in rows if r["ok"]) + "\n")
+        same = [r for r in rows if r["ok"] and np.sign(r["dem_dCOM"]) == np.sign(r["model_dCOM"])]
+        L.append(f"Direction of segregation (sign of Delta COM) right in {len(same)} of "
+                 f"{sum(r['ok'] for r in rows)} cases.\n")
+    if preds:
+        L.append("## Predictions for the queued DEM mixtures (ahead of the DEM)\n")
+        L.append("validation/dem/queue/reference.txt's mixtures, H = 20 d_S, run to 300 sqrt(H/g) from the "
+                 "well-mixed start; Delta COM / Delta COM_fin at the end, t_seg in sqrt(H/g), u(H/2)/u(H) "
+                 "(small: the shear concentrates in the ice-rich top), for the published closure and "
+                 "variants (f = frictionFactor). The paper's DEM (Fig. 3b): about 1 for R <= 1, << 1 for "
+                 "R = 2 at C_i = 0.5, negative for R = 2 at C_i = 0.2. The last variant is chosen by hand from the "
+                 "pointwise closure (ice rises at C_i = 0.5 when f < 0.62; sinks at C_i = 0.2 when "
+                 "f (1 + 0.6 kappa) > 0.74, for R = 2 and the default C_S, C_D) to show that the closure can "
+                 "hold the paper's R = 2 regime; it is not a fit to DEM data.\n")
+        names = [v for v, _ in VARIANTS]
+        L.append("| case | R | C_i | theta | mu_ri | " + " | ".join(f"{n}: dCOM / t_seg / u(H/2)/u(H)" for n in names) + " |")
+        L.append("|---|---|---|---|---|" + "---|"*len(names))
+        for r in preds:
+            cells = []
+            for n in names:
+                v = r["variants"][n]
+                cells.append("failed" if not v["ok"] else
+                             f"{f3(v['dCOM'])} / {f0(v['t_seg'])} / {f3(v['u_half_over_surface'])}")
+            L.append(f"| {r['case']} | {r['R']:g} | {r['Ci']:g} | {r['theta']:g} | {r['mu_ri']:g} | " + " | ".join(cells) + " |")
+        L.append("")
+    L.append("## What the gaps mean\n")
+    L.append("- The closure coefficients are literature values for frictional glass-bead-like grains, not fits to "
+             "this DEM: C_D is unverified, and no coefficient knows that rock-ice contacts are smooth "
+             "(mu_ri = 0.01). Size segregation needs enduring frictional contacts (Jing et al. 2017; Cui et al. "
+             "Fig. 3g), so with frictionFactor = 1 the size term is expected to be too strong for rock-ice, most "
+             "visibly for R > 1 where it competes with density.")
+    L.append("- With kappa = 0 the size flux is symmetric in concentration; the only concentration dependence of "
+             "the direction is through dbar in the density term, which for R > 1 makes ice rise more easily "
+             "where the large rock dominates, the opposite of the DEM trend. The downward ice segregation of "
+             "R = 2, C_i = 0.2 (Cui et al. Fig. 3b) needs kappa > 0 (the closure's asymmetry; Duan et al. 2021 "
+             "report the concentration-dependent direction) together with a size term comparable to the "
+             "density term (frictionFactor); the prediction table below shows which combinations give it.")
+    L.append("- The shear rate is quasi-steady (the steady NGF column on the current C_i): the DEM's start-up from "
+             "rest, where the layer accelerates, is not modelled, so early segregation is faster in the model; "
+             "t_seg compares the whole approach, not only the closure.")
+    L.append("- u(z) inherits the errors of the NGF column itself (see validation/profiles: basal shear, "
+             "phi = 0.6) on top of the predicted C_i(z): compare the RMSLE/T here with validation/profiles' "
+             "NGF on the DEM's own C_i(z) to separate the two.")
+    if skipped:
+        L.append(f"\nNot mixtures (skipped): {', '.join(skipped)}.")
+    L.append(f"\nStudy wall time {t_total:.0f} s.")
+    open(path, "w").write("\n".join(L) + "\n")
+
+
+def synthetic_ci(outdir, tmp, closure, nCells):
+    """A synthetic 'DEM' mixture from segregatingColumn itself (R 0.7, C_i
+    0.5, 20 deg), in the layout of validation/dem/data, plus a one-species
+    case that must be skipped. Returns the data folder."""
+    data = os.path.join(tmp, "data")
+    os.makedirs(data)
+    H, zb, dS = 0.1, 0.0085, 0.005
+    base = {"name": "syn_mix_R0.7_C0.5_t20", "Ci": 0.5, "R": 0.7, "theta": 20.0, "mu_rr": 0.6,
+            "mu_ii": 0.01, "mu_ri": 0.01, "dS": dS, "rhoR": 2500.0, "rhoI": 1000.0, "g": 9.81,
+            "H": H, "z_bed": zb, "ts": {"t": np.array([0.0, 20.0])}}
+    m = run_model(base, tmp, closure, nCells)
+    assert m["ok"], m
+    mts, mpr = m["ts"], m["prof"]
+    lo = np.arange(13)*0.01
+    hi = lo + 0.01
+    z = lo + 0.005
+    u = np.array([slab_mean(mpr["z"], mpr["u"], a - zb, b - zb) if b - zb > 0 and a - zb < H else 0.0
+                  for a, b in zip(lo, hi)])
+    u[(z - zb) >= H] = 0
+    C = np.interp(z - zb, mpr["z"], mpr["Ci"])
+
+    def write(path, params, t, ci, cr, d, u, C, avg):
+        with h5py.File(path, "w") as f:
+            for k, v in params.items():
+                f.attrs["params." + k] = v
+            f.attrs["demProfiles.H_m"] = H
+            f.attrs["demProfiles.z_bed_m"] = zb
+            f.attrs["steady"] = "True"
+            f.attrs["t_seg_s"] = ""
+            f.attrs["average.t_start"] = avg
+            f.attrs["average.t_end"] = t[-1]
+            g = f.create_group("timeseries")
+            for k, v in (("t", t), ("com_ice", ci), ("com_rock", cr), ("dCOM_over_fin", d)):
+                g[k] = v
+            p = f.create_group("profiles")
+            for k, v in (("z", z), ("z_lo", lo), ("z_hi", hi), ("u", u), ("C_i", C)):
+                p[k] = v
+
+    params = {"Ci": 0.5, "R": 0.7, "theta": 20.0, "mu_rr": 0.6, "mu_ii": 0.01, "mu_ri": 0.01,
+              "dS": dS, "rhoR": 2500.0, "rhoI": 1000.0, "g": 9.81}
+    write(os.path.join(data, base["name"] + ".h5"), params, mts["t"], mts["com_ice"] + zb,
+          mts["com_rock"] + zb, mts["dCOM_over_fin"], u, C, 18.0)
+    p1 = dict(params, Ci=1.0)
+    write(os.path.join(data, "syn_ice_t17.h5"), p1, np.array([0.0, 1.0]), np.array([0.05, 0.05]),
+          np.array([0.0, 0.0]), np.array([0.0, 0.0]), u, np.ones_like(z), 0.5)
+    shutil.rmtree(os.path.join(tmp, base["name"]))
+    return data
+
+
+def queued_mixtures(path):
+    """(name, R, C_i, theta, mu_ri) of the mixtures in a DEM queue file"""
+    out = []
+    for line in open(path):
+        w = line.split("#")[0].split()
+        if not w or not w[0].startswith("mix_"):
+            continue
+        opt = dict(zip(w[1::2], w[2::2]))
+        out.append((w[0], float(opt.get("--R", 1)), float(opt["--Ci"]), float(opt["--theta"]),
+                    float(opt.get("--mu_ri", 0.01))))
+    return out
+
+
+VARIANTS = [("published", {}), ("f 0.5", {"frictionFactor": 0.5}),
+            ("f 0.25", {"frictionFactor": 0.25}),
+            ("f 0.5, kappa 0.6", {"frictionFactor": 0.5, "kappa": 0.6}),
+            ("f 1, kappa 0.6", {"kappa": 0.6}),
+            ("f 0.55, kappa 0.8", {"frictionFactor": 0.55, "kappa": 0.8})]
+
+
+def predictions(queue, tmp, closure, nCells, Hd=20.0, dS=0.005, t_end_scaled=300.0):
+    """Model predictions for the queued DEM mixtures (DEM layer Hd small
+    diameters thick, run to t_end_scaled sqrt(H/g)), for closure variants"""
+    rows = []
+    H = Hd*dS
+    for name, R, Ci, theta, mu_ri in queued_mixtures(queue):
+        case = {"name": name, "Ci": Ci, "R": R, "theta": theta, "mu_rr": 0.6, "mu_ii": 0.01,
+                "mu_ri": mu_ri, "dS": dS, "rhoR": 2500.0, "rhoI": 1000.0, "g": 9.81, "H": H,
+                "z_bed": 0.0, "ts": {"t": np.array([0.0, t_end_scaled*math.sqrt(H/9.81)])}}
+        row = {"case": name, "R": R, "Ci": Ci, "theta": theta, "mu_ri": mu_ri, "variants": {}}
+        for vname, over in VARIANTS:
+            c = dict(closure)
+            c.update(over)
+            m = run_model(case, tmp, c, nCells)
+            if not m["ok"]:
+                row["variants"][vname] = {"ok": False, "message": m["message"]}
+                continue
+            tH = math.sqrt(H/9.81)
+            ts = m["ts"]
+            d = float(ts["dCOM_over_fin"][-1])
+            u = m["prof"]["uOverSqrtGH"]
+            row["variants"][vname] = {
+                "ok": True, "dCOM": d,
+                "t_seg": t_seg(ts["t"], ts["com_ice"], ts["com_rock"]) / tH,
+                "u_surface": float(u[-1]),
+                "u_half_over_surface": float(u[len(u)//2]/u[-1]) if u[-1] > 0 else float("nan")}
+            shutil.rmtree(os.path.join(tmp, name), ignore_errors=True)
+        rows.append(row)
+    return rows
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", default=HERE)
+    ap.add_argument("--data", default=os.path.join(ROOT, "validation", "dem", "data"))
+    ap.add_argument("--cases", default="*")
+    ap.add_argument("--nCells", type=int, default=100)
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    ap.add_argument("--ci", action="store_true")
+    ap.add_argument("--noPredict", action="store_true",
+                    help="skip the predictions for the queued DEM mixtures")
+    args = ap.parse_args()
+
+    closure = dict(CLOSURE_DEFAULTS)
+    for kv in args.set:
+        k, v = kv.split("=")
+        if k not in closure:
+            sys.exit(f"--set: unknown closure coefficient {k} (valid: {', '.join(closure)})")
+        closure[k] = float(v)
+
+    t0 = time.time()
+    tmp = tempfile.mkdtemp(prefix="segValidation.")
+    try:
+        data = synthetic_ci(args.out, tmp, closure, args.nCells) if args.ci else args.data
+        rows, skipped, cases, models = [], [], [], []
+        for path in sorted(glob.glob(os.path.join(data, "*.h5"))):
+            name = os.path.splitext(os.path.basename(path))[0]
+            if not fnmatch.fnmatch(name, args.cases):
+                continue
+            case = read_dem(path)
+            if not (0 < case["Ci"] < 1):
+                skipped.append(name)
+                continue
+            model = run_model(case, tmp, closure, args.nCells)
+            res = compare(case, model)
+            rows.append(res)
+            cases.append(case)
+            models.append(model)
+            print(f"{name}: dCOM/dCOM_fin DEM {f3(res['dem_dCOM'])} model {f3(res.get('model_dCOM', float('nan')))}; "
+                  f"t_seg DEM {f0(res['dem_t_seg'])} model {f0(res.get('model_t_seg', float('nan')))}; "
+                  f"RMSLE {f3(res.get('RMSLE', float('nan')))} T {f3(res.get('T', float('nan')))}")
+        os.makedirs(os.path.join(args.out, "plots"), exist_ok=True)
+        for case, model, res in zip(cases, models, rows):
+            if res["ok"]:
+                plot_case(case, model, res, os.path.join(args.out, "plots", case["name"] + ".png"))
+        preds = None
+        queue = os.path.join(ROOT, "validation", "dem", "queue", "reference.txt")
+        if not args.ci and not args.noPredict and os.path.isfile(queue):
+            preds = predictions(queue, tmp, closure, args.nCells)
+        clean = [{k: v for k, v in r.items() if not k.startswith("_")} for r in rows]
+        json.dump({"closure": closure, "nCells": args.nCells, "cases": clean, "skipped": skipped,
+                   "predictions": preds},
+                  open(os.path.join(args.out, "results.json"), "w"), indent=1, default=float)
+        write_readme(os.path.join(args.out, "README.md"), args, rows, skipped, closure, time.time() - t0,
+                     preds)
+        print(f"{len(rows)} mixture cases, {len(skipped)} skipped; wrote {args.out}/README.md")
+
+        if args.ci:
+            ok = (len(rows) == 1 and skipped == ["syn_ice_t17"] and rows[0]["ok"]
+                  and abs(rows[0]["model_dCOM"] - rows[0]["dem_dCOM"]) < 1e-9
+                  and abs(rows[0]["model_t_seg"] - rows[0]["dem_t_seg"]) < 1e-9
+                  and rows[0]["RMSLE"] < 1e-6 and rows[0]["T"] < 1e-6 and rows[0]["layers"] >= 8
+                  and os.path.isfile(os.path.join(args.out, "plots", rows[0]["case"] + ".png")))
+            print("CI check:", "PASS" if ok else "FAIL")
+            return 0 if ok else 1
+        return 0
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
