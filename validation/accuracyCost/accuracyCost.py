@@ -43,8 +43,9 @@ import demValidation as dv  # noqa: E402
 N_FULL = [10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000]
 N_CI = [10, 100, 1000]
 MESHES = ("uniform", "surfaceGraded")
-COLORS = {"cw-local": "tab:green", "local": "tab:blue", "NGF": "tab:red", "chute2D": "tab:purple"}
-MARK = {"uniform": "o", "surfaceGraded": "s"}
+COLORS = {"cw-local": "tab:green", "local": "tab:blue", "NGF": "tab:red",
+          "local chute2D": "tab:cyan", "NGF chute2D": "tab:purple"}
+MARK = {"uniform": "o", "surfaceGraded": "s", "chute2D": "D", "chute2D 10 s": "v"}
 
 
 def repeats_for(N, ci):
@@ -81,6 +82,47 @@ def study_case(case, fits, cset, Ns, tmp, ci, proc_repeats):
                 runs.append(row)
             rows += sorted(runs, key=lambda r: r["N"])
     return rows, notes
+
+
+CHUTE_CELLS = [10, 20, 40, 80]
+
+
+def study_chute2D(case, fits, cset, tmp, cells, ngf_rows, short_end=10.0):
+    """rockIceFoam's 2D chute for a DEM case: cells across the layer (run to
+    30 s), and at 40 cells a shorter run (short_end s: the time-to-steady
+    setting). Time = rockIceFoam's wall time. The finest continuum solution
+    it is compared with is ngfColumn's of the same model at the largest N
+    (surface-graded)."""
+    laws, _ = dv.coefficient_set(case, cset, fits)
+    rows = []
+    for model in ("local", "NGF"):
+        runs = []
+        settings = [(n, 30.0) for n in sorted(cells, reverse=True)] + [(40, short_end)]
+        ref = [r for r in ngf_rows if r["model"] == model and r["mesh"] == "surfaceGraded" and "u_pred" in r]
+        fine = max(ref, key=lambda r: r["N"])["u_pred"] if ref else None
+        for n, end in settings:
+            res, why = dv.run_chute2D(case, laws, model, tmp, cells=n, end_time=end)
+            if res is None:
+                return [], why
+            if res["status"] == "error":
+                raise RuntimeError(f"chute2D failed on {case.name}:\n{res['message']}")
+            up = dv.slab_average(case, res["profile"]["z"], res["profile"]["u"])
+            if fine is None:
+                fine = up
+            row = {"case": case.name, "solver": "rockIceFoam", "model": f"{model} chute2D",
+                   "mesh": "chute2D" if end == 30.0 else f"chute2D {end:g} s", "N": n, "set": cset,
+                   "status": res["status"], "solve_s": res["process_s"], "process_s": res["process_s"],
+                   "steady_change": res["steady_change"], "steps": res["steps"], "u_pred": up,
+                   "alpha_min": res["alpha_range"][0], "alpha_max": res["alpha_range"][1]}
+            row.update(dv.metrics(case.u_layers, up))
+            fm = dv.metrics(fine, up)
+            row["T_fine"], row["RMSLE_fine"] = fm["T"], fm["RMSLE"]
+            runs.append(row)
+            print(f"    {row['model']:13s} {row['mesh']:13s} cells {n:4d}: T {row['T']:.4f} "
+                  f"T_fine {row['T_fine']:.2e} wall {res['process_s']:.1f} s, alpha "
+                  f"{row['alpha_min']:.3f}-{row['alpha_max']:.3f}", flush=True)
+        rows += sorted(runs, key=lambda r: (r["mesh"], r["N"]))
+    return rows, ""
 
 
 def pooled(rows, cases, model, mesh, N, sel, key="u_pred", ref=None):
@@ -125,13 +167,12 @@ def plot(settings, dem_wall, path, group_label):
     fig, axs = plt.subplots(1, 3, figsize=(15, 4.6))
     for ax, tkey, ekey, title in ((axs[0], "solve_s", "T", "T against DEM, in-process solve time"),
                                   (axs[1], "process_s", "T", "T against DEM, whole-process time"),
-                                  (axs[2], "solve_s", "T_fine", "T against the finest solution (N = 1e4)")):
+                                  (axs[2], "solve_s", "T_fine", "T against the finest solution of the same solver")):
         pts = []
-        Nmax = max(k[2] for k in settings)
         for (model, mesh, N), m in settings.items():
-            if ekey != "T" and N == Nmax:
-                continue            # the reference itself
             e = m[ekey if ekey == "T" else "T_fine_pooled"]
+            if ekey != "T" and e == 0:
+                continue            # the reference itself
             if not (e == e):
                 continue
             ax.plot(m[tkey], max(e, 1e-7), MARK[mesh], color=COLORS[model], mfc="none" if mesh == "uniform" else None,
@@ -154,10 +195,13 @@ def plot(settings, dem_wall, path, group_label):
     for model, c in COLORS.items():
         if any(k[0] == model for k in settings):
             axs[0].plot([], [], "s", color=c, label=model)
-    axs[0].plot([], [], "o", mfc="none", color="k", label="uniform mesh")
-    axs[0].plot([], [], "s", color="k", label="surface-graded mesh")
+    axs[0].plot([], [], "o", mfc="none", color="k", label="ngfColumn, uniform mesh")
+    axs[0].plot([], [], "s", color="k", label="ngfColumn, surface-graded mesh")
+    if any("chute2D" in k[0] for k in settings):
+        axs[0].plot([], [], "D", color="k", label="rockIceFoam chute2D, 30 s")
+        axs[0].plot([], [], "v", color="k", label="rockIceFoam chute2D, 10 s")
     axs[0].legend(fontsize=7, loc="lower left")
-    fig.suptitle(f"Accuracy against cost, ngfColumn N = 10 ... 1e4 ({group_label}); "
+    fig.suptitle(f"Accuracy against cost: ngfColumn N = 10 ... 1e4, rockIceFoam chute2D ({group_label}); "
                  "DEM wall time from the reference data", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=100)
@@ -174,7 +218,7 @@ def plot_cases(rows, cases, path):
     fig, axs = plt.subplots(nr, nc, figsize=(3.6*nc, 3.2*nr), squeeze=False)
     for ax, n in zip(axs.flat, names):
         for model in COLORS:
-            for mesh in MESHES:
+            for mesh in MARK:
                 rr = sorted([r for r in rows if r["case"] == n and r["model"] == model and r["mesh"] == mesh
                              and "T" in r], key=lambda r: r["N"])
                 if rr:
@@ -202,10 +246,15 @@ def main():
     ap.add_argument("--cases", default="*", help="case names: comma-separated globs")
     ap.add_argument("--set", default="own", choices=("own", "table1"), help="coefficient set (default own)")
     ap.add_argument("--proc-repeats", type=int, default=None, help="whole-process repeats (default 3; ci 0)")
-    ap.add_argument("--chute2D", action="store_true", help="also rockIceFoam's chute2D (10-160 cells)")
+    ap.add_argument("--chute2D", action="store_true", default=None,
+                    help="also rockIceFoam's chute2D, 10-80 cells (default: on, off with --ci)")
+    ap.add_argument("--no-chute2D", dest="chute2D", action="store_false")
+    ap.add_argument("--chute2D-fine", action="store_true", help="chute2D also at 160 cells (slow)")
     args = ap.parse_args()
     if args.proc_repeats is None:
         args.proc_repeats = 0 if args.ci else 3
+    if args.chute2D is None:
+        args.chute2D = not args.ci
     t0 = time.perf_counter()
     mach = dv.machine()
     allc = dv.load_cases(args.data)
@@ -227,43 +276,48 @@ def main():
                     print(f"    {r['model']:8s} {r['mesh']:13s} N {r['N']:6d}: T {r['T']:.4f} "
                           f"T_fine {r['T_fine']:.2e} solve {r['solve_s']*1e6:9.1f} us", flush=True)
             rows += rr
+            if args.chute2D and dv.chute2D_available()[0]:
+                cc, _ = study_chute2D(c, fits, args.set, tmp,
+                                      CHUTE_CELLS + ([160] if args.chute2D_fine else []), rr)
+                rows += cc
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     chute = dv.chute2D_available()
+    Nsets = {}
+    for r in rows:
+        Nsets.setdefault((r["model"], r["mesh"]), set()).add(r["N"])
 
     mix = [c for c in cl if c.species == "mixture"]
     sel, group = ((lambda c: c.species == "mixture"), f"{len(mix)} mixture cases") if mix else \
         ((lambda c: True), f"{len(cl)} flowing cases, no mixture yet")
     settings = {}
-    for model in COLORS:
-        for mesh in MESHES:
-            for N in Ns:
-                m = pooled(rows, cases, model, mesh, N, sel)
-                if m:
-                    # pooled T against the finest solution
-                    rr = [r for r in rows if r["model"] == model and r["mesh"] == mesh and r["N"] == N
-                          and "u_pred" in r and sel(cases[r["case"]])]
-                    fine = {r["case"]: next(q for q in rows if q["case"] == r["case"] and q["model"] == model
-                                            and q["mesh"] == mesh and q["N"] == max(Ns))["u_pred"] for r in rr}
-                    fm = dv.metrics(np.concatenate([fine[r["case"]] for r in rr]),
-                                    np.concatenate([r["u_pred"] for r in rr]))
-                    m["T_fine_pooled"], m["RMSLE_fine_pooled"] = fm["T"], fm["RMSLE"]
-                    settings[(model, mesh, N)] = m
+    for (model, mesh), nset in Nsets.items():
+        for N in sorted(nset):
+            m = pooled(rows, cases, model, mesh, N, sel)
+            if m:
+                # pooled T against the finest solution (rows carry T_fine
+                # against their own model's finest setting)
+                rr = [r for r in rows if r["model"] == model and r["mesh"] == mesh and r["N"] == N
+                      and "u_pred" in r and sel(cases[r["case"]])]
+                m["T_fine_pooled"] = max(r["T_fine"] for r in rr)
+                m["RMSLE_fine_pooled"] = max(r["RMSLE_fine"] for r in rr)
+                settings[(model, mesh, N)] = m
     dem_walls = [c.wall_s for c in cl if sel(c) and math.isfinite(c.wall_s)]
     dem_wall = statistics.mean(dem_walls) if dem_walls else float("nan")
     dem_core_s = statistics.mean([c.wall_s*c.cores for c in cl if sel(c)]) if dem_walls else float("nan")
 
     # cost growth exponents (median over cases of the solve time)
     expo = {}
-    for model in COLORS:
-        for mesh in MESHES:
-            ts = []
-            for N in Ns:
-                v = [r["solve_s"] for r in rows if r["model"] == model and r["mesh"] == mesh and r["N"] == N]
-                ts.append(statistics.median(v) if v else float("nan"))
-            if all(math.isfinite(t) for t in ts):
-                expo[(model, mesh)] = {"Ns": Ns, "solve_s": ts, "exponent_N>=100": exponent(Ns, ts, 100),
-                                       "exponent_all": exponent(Ns, ts, 0)}
+    for (model, mesh), nset in Nsets.items():
+        nn = sorted(nset)
+        if len(nn) < 3:
+            continue
+        ts = [statistics.median([r["solve_s"] for r in rows if r["model"] == model and r["mesh"] == mesh
+                                 and r["N"] == N]) for N in nn]
+        if all(math.isfinite(t) for t in ts):
+            lo = 100 if "chute2D" not in model else 20
+            expo[(model, mesh)] = {"Ns": nn, "solve_s": ts, "exponent_N>=100": exponent(nn, ts, lo),
+                                   "exponent_all": exponent(nn, ts, 0), "from_N": lo}
 
     # cheapest setting reaching T <= 0.1 (pooled, and in every case)
     def cheapest(key, crit):
@@ -298,6 +352,12 @@ def main():
     w("")
     w(f"## Error against cost ({group}; errors pooled over their flowing layers)")
     w("")
+    w("N is ngfColumn's cells or rockIceFoam's cells across the layer; `chute2D` runs to 30 s, "
+      "`chute2D 10 s` is the shorter run (time to steady state as the setting); the chute2D time is "
+      "rockIceFoam's wall time (in both time columns). T vs finest: against the finest continuum solution "
+      "of the same model, ngfColumn at N = 1e4 (for ngfColumn its own mesh, for chute2D surface-graded), "
+      "worst case over the cases.")
+    w("")
     w("| model | mesh | N | T vs DEM | RMSLE vs DEM | worst-case T | T vs finest | RMSLE vs finest | "
       "solve [us] | process [ms] | DEM / solve | DEM / process |")
     w("|---|---|---|---|---|---|---|---|---|---|---|---|")
@@ -309,20 +369,39 @@ def main():
       f"{dem_wall*1e3:.3g} | 1 | 1 |")
     w("")
     w(f"DEM: mean wall time {dem_wall:.0f} s per case ({dem_core_s:.0f} core-seconds). rockIceFoam 2D: "
-      + (chute[1] if not chute[0] else "available (driver: demValidation.run_chute2D)") + ".")
+      + (chute[1] if not chute[0] else ("run (rows `* chute2D`)" if args.chute2D else
+                                          "available, not run here (--ci or --no-chute2D)")) + ".")
     w("")
-    w("## Cost growth with N (ngfColumn, median solve time over the cases)")
+    w("## Cost growth with N (median time over the cases)")
     w("")
-    w("| model | mesh | " + " | ".join(f"N={N}" for N in Ns) + " | exponent (N >= 100) | exponent (all N) |")
-    w("|---|---|" + "---|"*len(Ns) + "---|---|")
+    w("| solver | model | mesh | times (N: time) | exponent (N >= 100; chute2D: cells >= 20) | exponent (all N) |")
+    w("|---|---|---|---|---|---|")
     for (model, mesh), e in expo.items():
-        w(f"| {model} | {mesh} | " + " | ".join(f"{t*1e6:.1f} us" for t in e["solve_s"])
+        solver = "rockIceFoam" if "chute2D" in model else "ngfColumn"
+        unit = (lambda t: f"{t:.2f} s") if solver == "rockIceFoam" else (lambda t: f"{t*1e6:.1f} us")
+        w(f"| {solver} | {model} | {mesh} | " + ", ".join(f"{N}: {unit(t)}" for N, t in zip(e["Ns"], e["solve_s"]))
           + f" | {e['exponent_N>=100']:.2f} | {e['exponent_all']:.2f} |")
     w("")
     w("The exponent is the slope of log(solve time) against log(N) (least squares); below N ~ 100 the "
       "fixed cost of a solve (reading the concentration table, the mixture law per C_i) dominates. "
       "The whole-process time is nearly flat in N: OpenFOAM's start-up dominates it.")
     w("")
+    ch2 = [r for r in rows if r.get("solver") == "rockIceFoam"]
+    if ch2:
+        w("## rockIceFoam chute2D runs")
+        w("")
+        w("Per run: wall time, steps, the range of alpha.granular over the layer's cells (1 for an "
+          "incompressible granular phase) and the relative change of the granular-mean velocity over the "
+          "last 20 % of the run (steadiness).")
+        w("")
+        w("| case | model | setting | cells | T vs DEM | T vs ngfColumn (same model) | wall [s] | steps | "
+          "alpha min - max | velocity change |")
+        w("|---|---|---|---|---|---|---|---|---|---|")
+        for r in ch2:
+            w(f"| {r['case']} | {r['model']} | {r['mesh']} | {r['N']} | {r['T']:.4f} | {r['T_fine']:.2e} | "
+              f"{r['solve_s']:.1f} | {r['steps']} | {r['alpha_min']:.3f} - {r['alpha_max']:.3f} | "
+              f"{r['steady_change']:.1e} |")
+        w("")
     w("## Cheapest setting reaching T <= 0.1")
     w("")
     for key, lab in (("pooled_solve", "pooled T, by in-process solve time"),

@@ -285,28 +285,8 @@ def write_case(path, case, laws, model="NGF", pressure="phi0.6", N=400, mesh="su
     for sub in ("constant", "system"):
         os.makedirs(os.path.join(path, sub), exist_ok=True)
     one = case.species != "mixture"
-    lw = lambda k: "{ mu1 %.10g; mu2 %.10g; I0 %.10g; }" % laws[k]
-    gp = _HEADER.format("granularProperties") + f"""
-// made by validation/profiles/demValidation.py for DEM case {case.name}
-rheology    {rheology};
-mixture     {"oneSpecies" if one else "contactProbability"};
-segregation none;
-phi         {PHI_PAPER};
-species
-{{
-    rock {{ d {case.d_r:.10g}; rho {case.rho_r:.10g}; }}
-    ice  {{ d {case.d_i:.10g}; rho {case.rho_i:.10g}; }}
-}}
-muI
-{{
-    rockRock {lw("rr")}
-    iceIce   {lw("ii")}
-    rockIce  {lw("ri")}
-}}
-oneSpeciesCoeffs {{ species {case.species if one else "rock"}; }}
-nonLocalCoeffs {{ lambda {LAMBDA}; }}
-"""
-    open(os.path.join(path, "constant", "granularProperties"), "w").write(gp)
+    open(os.path.join(path, "constant", "granularProperties"), "w").write(
+        granular_properties(case, laws, rheology))
     cd = _HEADER.format("ngfColumnDict") + f"""
 theta       {case.theta:.10g};
 H           {case.H:.10g};
@@ -331,6 +311,32 @@ mixtureWeights {weights};
         cd += 'solidFraction { type table; file "constant/phiProfile"; normalised true; }\n'
     open(os.path.join(path, "system", "ngfColumnDict"), "w").write(cd)
     return path
+
+
+def granular_properties(case, laws, rheology):
+    """constant/granularProperties of a DEM case (ngfColumn and rockIceFoam)"""
+    one = case.species != "mixture"
+    lw = lambda k: "{ mu1 %.10g; mu2 %.10g; I0 %.10g; }" % laws[k]
+    return _HEADER.format("granularProperties") + f"""
+// made by validation/profiles/demValidation.py for DEM case {case.name}
+rheology    {rheology};
+mixture     {"oneSpecies" if one else "contactProbability"};
+segregation none;
+phi         {PHI_PAPER};
+species
+{{
+    rock {{ d {case.d_r:.10g}; rho {case.rho_r:.10g}; }}
+    ice  {{ d {case.d_i:.10g}; rho {case.rho_i:.10g}; }}
+}}
+muI
+{{
+    rockRock {lw("rr")}
+    iceIce   {lw("ii")}
+    rockIce  {lw("ri")}
+}}
+oneSpeciesCoeffs {{ species {case.species if one else "rock"}; }}
+nonLocalCoeffs {{ lambda {LAMBDA}; }}
+"""
 
 
 def _read_csv(path):
@@ -420,31 +426,123 @@ def machine():
     return {"cpu": model, "cores": os.cpu_count(), "loadavg": os.getloadavg()[0]}
 
 
-# ---------------------------------------------------------------- rockIceFoam hook
+# ---------------------------------------------------------------- rockIceFoam chute2D
+
+CHUTE2D = os.path.join(ROOT, "tutorials", "chute2D", "segregated")
+
 
 def chute2D_available():
     """(True, '') when rockIceFoam is built and tutorials/chute2D is
     committed; otherwise (False, why)."""
     if shutil.which("rockIceFoam") is None:
         return False, "rockIceFoam is not built (issue 3): chute2D comparison skipped"
-    tut = os.path.join(ROOT, "tutorials", "chute2D")
-    tracked = subprocess.run(["git", "-C", ROOT, "ls-files", "tutorials/chute2D"],
+    tracked = subprocess.run(["git", "-C", ROOT, "ls-files", "tutorials/chute2D/segregated"],
                              capture_output=True, text=True).stdout.strip()
-    if not os.path.isdir(tut) or not tracked:
+    if not os.path.isdir(CHUTE2D) or not tracked:
         return False, "tutorials/chute2D is not committed yet (issue 3): chute2D comparison skipped"
     return True, ""
 
 
-def run_chute2D(case, laws, model, workdir, **kw):
-    """The rockIceFoam 2D chute for a DEM case (its theta, H, species, laws
-    and C_i(z)), sampled across the layer at steady state.
+def _sub(path, pattern, repl, count=1):
+    import re as _re
+    text = open(path).read()
+    new, n = _re.subn(pattern, repl, text, count=count)
+    if n == 0:
+        raise RuntimeError(f"chute2D driver: '{pattern}' not found in {path}")
+    open(path, "w").write(new)
 
-    Returns a result like run_ngf (status, process_s, profile {z, u}) or
-    None with a message when the solver or the tutorial is not there.
-    The driver is to be written against the committed tutorials/chute2D
-    (issue 3); until then it reports why it skips."""
+
+def run_chute2D(case, laws, model, workdir, cells=40, end_time=30.0, max_dt=0.02):
+    """rockIceFoam's steady periodic 2D chute (tutorials/chute2D/segregated
+    as the template) for a DEM case: its theta, H, species, contact laws and
+    C_i(z) (cell values from the DEM's slab table, held by segregation
+    none), `cells` cells across the layer plus 20 % air, run from rest to
+    end_time; u(z) sampled at the last time (the column set). Returns
+    (result, '') with status, process_s (rockIceFoam wall time), profile
+    {z, u} (z from the base, with the wall point u(0) = 0) and the relative
+    change of the granular-mean velocity over the last 20 % of the run and
+    the range of alpha.granular in the layer's cells; or
+    (None, why) when the solver or the tutorial is not there."""
     ok, why = chute2D_available()
     if not ok:
         return None, why
-    return None, ("rockIceFoam and tutorials/chute2D exist, but the chute2D driver of "
-                  "validation/profiles is not written yet: see demValidation.run_chute2D")
+    rheology = {"local": "local", "NGF": "nonLocal"}[model]
+    d = os.path.join(workdir, f"{case.name}_chute2D_{model}_{cells}_{end_time:g}")
+    shutil.rmtree(d, ignore_errors=True)
+    shutil.copytree(CHUTE2D, d, ignore=lambda dd, names: [
+        n for n in names if n.startswith("log.") or n in ("postProcessing", "0") or n.endswith(".png")
+        or (dd == CHUTE2D and n.replace(".", "").isdigit())])
+    one = case.species != "mixture"
+    th = math.radians(case.theta)
+    open(os.path.join(d, "constant", "granularProperties"), "w").write(
+        granular_properties(case, laws, rheology))
+    _sub(os.path.join(d, "constant", "g"), r"value\s+\([^)]*\);",
+         f"value           ({case.g*math.sin(th):.10g} 0 {-case.g*math.cos(th):.10g});")
+    rho = PHI_PAPER*(case.rho_i if case.species == "ice" else case.rho_r)
+    _sub(os.path.join(d, "constant", "transportProperties"), r"(granular\s*\{[^}]*?rho\s+)[0-9.eE+-]+;",
+         rf"\g<1>{rho:.10g};")
+    n_air = max(2, cells//5)
+    top = case.H*(cells + n_air)/cells
+    bm = os.path.join(d, "system", "blockMeshDict")
+    text = open(bm).read()
+    text = text.replace(" 0.12)", f" {top:.10g})")
+    open(bm, "w").write(text)
+    _sub(bm, r"\(1 1 48\)", f"(1 1 {cells + n_air})")
+    _sub(os.path.join(d, "system", "setFieldsDict"), r"regions\s*\((.|\n)*\);\s*\n",
+         "regions\n(\n    boxToCell\n    {\n        box (-1 -1 -1) (1 1 %.10g);\n"
+         "        fieldValues ( volScalarFieldValue alpha.granular 1 );\n    }\n);\n" % case.H)
+    cdict = os.path.join(d, "system", "controlDict")
+    _sub(cdict, r"endTime\s+[0-9.eE+-]+;", f"endTime         {end_time:g};")
+    _sub(cdict, r"maxDeltaT\s+[0-9.eE+-]+;", f"maxDeltaT       {max_dt:g};")
+    _sub(cdict, r"end\s+\(0\.025 0\.005 [0-9.eE+-]+\);", f"end     (0.025 0.005 {top:.10g});")
+    _sub(cdict, r"writeInterval\s+1;", f"writeInterval   {end_time/5:g};")
+    _sub(os.path.join(d, "system", "fvSchemes"), r"interpolate\(nu1\)\s+\w+;",
+         "interpolate(nu1) " + ("harmonic;" if model == "NGF" else "linear;"))
+    env = dict(os.environ)
+    run = lambda app: subprocess.run([app, "-case", d], capture_output=True, text=True, env=env)
+    shutil.copytree(os.path.join(d, "0.orig"), os.path.join(d, "0"))
+    for app in ("blockMesh", "setFields"):
+        r = run(app)
+        if r.returncode != 0:
+            return {"status": "error", "message": f"{app}: " + (r.stdout + r.stderr)[-1500:]}, ""
+    if not one:
+        dz = case.H/cells
+        zc = (np.arange(cells + n_air) + 0.5)*dz
+        zt, ct = case.table("C_i")
+        C = np.interp(zc/case.H, zt, ct)
+        _sub(os.path.join(d, "0", "Ci"), r"internalField\s+uniform\s+[0-9.eE+-]+;",
+             "internalField   nonuniform List<scalar> %d\n(\n%s\n);" % (C.size, "\n".join("%.10g" % x for x in C)))
+    t0 = time.perf_counter()
+    r = run("rockIceFoam")
+    wall = time.perf_counter() - t0
+    if r.returncode != 0:
+        return {"status": "error", "message": "rockIceFoam: " + (r.stdout + r.stderr)[-1500:]}, ""
+    col = os.path.join(d, "postProcessing", "column")
+    last = max(os.listdir(col), key=float)
+    U = _read_csv(os.path.join(col, last, "column_U.csv"))
+    zc, u = U["z"], U["U_0"]
+    keep = zc < case.H
+    prof = {"z": np.concatenate([[0.0], zc[keep], [case.H]]),
+            "u": np.concatenate([[0.0], u[keep], [np.interp(case.H, zc, u)]])}
+    alpha = float("nan"), float("nan")
+    for f in os.listdir(os.path.join(col, last)):
+        if "alpha.granular" in f:
+            A = _read_csv(os.path.join(col, last, f))
+            a = A["alpha.granular"][A["z"] < case.H]
+            alpha = float(a.min()), float(a.max())
+    prof["zOverH"] = prof["z"]/case.H
+    prof["uOverSqrtGH"] = prof["u"]/math.sqrt(case.g*case.H)
+    hist = os.path.join(d, "postProcessing", "history", "0", "volFieldValue.dat")
+    change = float("nan")
+    try:
+        rows = [l.split() for l in open(hist) if not l.startswith("#")]
+        t = np.array([float(x[0]) for x in rows])
+        ux = np.array([float(x[1].strip("(")) for x in rows])
+        a = ux[t >= 0.8*t[-1]]
+        change = float((a.max() - a.min())/abs(a[-1])) if a.size and a[-1] != 0 else float("nan")
+    except (OSError, ValueError, IndexError):
+        pass
+    steps = len([l for l in r.stdout.splitlines() if l.startswith("Time = ")])
+    return {"status": "flowing", "message": f"rockIceFoam {cells} cells, {end_time:g} s, {steps} steps",
+            "process_s": wall, "solve_s": float("nan"), "profile": prof, "steady_change": change,
+            "steps": steps, "cells": cells, "end_time": end_time, "alpha_range": alpha}, ""

@@ -15,7 +15,7 @@ against Eqs. 3-5, and a test of the base condition of the fluidity
     validation/profiles/run            # everything; writes README.md, results.json, plots/
     validation/profiles/run --ci --out DIR   # reduced (no timing repeats, no
                                              # base-condition study), into DIR
-    validation/profiles/run --chute2D  # also rockIceFoam's 2D chute (skips while not built)
+    validation/profiles/run --no-chute2D   # without rockIceFoam's 2D chute (on by default)
 
 Re-run after new DEM cases land: every case in validation/dem/data is picked up.
 """
@@ -36,7 +36,7 @@ sys.path.insert(0, HERE)
 import demValidation as dv  # noqa: E402
 
 COLORS = {"local": "tab:blue", "NGF": "tab:red", "cw-local": "tab:green",
-          "cw-local bulk": "tab:olive", "chute2D": "tab:purple"}
+          "cw-local bulk": "tab:olive", "local chute2D": "tab:cyan", "NGF chute2D": "tab:purple"}
 SETS = ("table1", "own")
 SET_NAMES = {"table1": "Table 1", "own": "own DEM fits"}
 PRESSURES = ("phi0.6", "phiDEM")
@@ -78,11 +78,24 @@ def run_models(case, fits, tmp, repeats, proc_repeats, chute2D, ci=False):
                     row.update(dv.metrics(case.u_layers, up))
             rows.append(row)
         if chute2D:
-            res, why = dv.run_chute2D(case, laws, "NGF", tmp)
-            if res is None:
-                rows.append({"case": case.name, "model": "chute2D", "set": cset, "pressure": "phi0.6",
-                             "status": "skipped", "message": why, "notes": [], "laws": laws,
-                             "solver": "rockIceFoam chute2D"})
+            for model in ("local", "NGF"):
+                res, why = dv.run_chute2D(case, laws, model, tmp)
+                row = {"case": case.name, "model": f"{model} chute2D", "set": cset, "pressure": "phi0.6",
+                       "notes": notes, "laws": laws, "solver": "rockIceFoam chute2D, 40 cells"}
+                if res is None:
+                    row.update(status="skipped", message=why)
+                    rows.append(row)
+                    break
+                if res["status"] == "error":
+                    raise RuntimeError(f"chute2D failed for {case.name}:\n{res['message']}")
+                row.update(status=res["status"], message=res["message"], solve_s=None,
+                           process_s=res["process_s"], profile=res["profile"],
+                           steady_change=res["steady_change"])
+                if case.flowing:
+                    up = dv.slab_average(case, res["profile"]["z"], res["profile"]["u"])
+                    row["u_pred"] = up
+                    row.update(dv.metrics(case.u_layers, up))
+                rows.append(row)
     return rows
 
 
@@ -191,7 +204,7 @@ def plot_case(case, rows, path):
                     continue
                 if r["model"] not in COLORS:
                     continue
-                ls = "-" if r["pressure"] == "phi0.6" else ":"
+                ls = ("--" if "chute2D" in r["model"] else "-") if r["pressure"] == "phi0.6" else ":"
                 if r["model"].startswith("cw") and r["pressure"] != "phi0.6":
                     continue
                 pf = r["profile"]
@@ -220,6 +233,7 @@ def plot_scatter(cases, rows, cset, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     models = ["local", "NGF"] + (["cw-local"] if any(c.species == "mixture" for c in cases.values()) else [])
+    models += [m for m in ("NGF chute2D",) if any(r["model"] == m and "u_pred" in r for r in rows)]
     fig, axs = plt.subplots(1, len(models), figsize=(4.4*len(models), 4.3))
     markers = "osD^v<>ph*XP"
     lo = 1e-5
@@ -369,7 +383,7 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
     w("")
     w("```\nvalidation/profiles/run               # full study (this file, results.json, plots/)\n"
       "validation/profiles/run --ci --out D  # reduced check into folder D (ctest: validationProfilesTest)\n"
-      "validation/profiles/run --chute2D     # also rockIceFoam's chute2D (skips while not built)\n```")
+      "validation/profiles/run --no-chute2D  # without rockIceFoam's chute2D (about 10 s per run)\n```")
     w("")
     w(f"Machine: {mach['cpu']}, {mach['cores']} cores, load average {mach['loadavg']:.2f} at start "
       "(one core runs the DEM queue). Times: ngfColumn's in-process solve (median of "
@@ -387,6 +401,10 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
       "whose coefficients are concentration-weighted, mu1 = C_i mu1_i + C_r mu1_r (likewise mu2, I0), "
       "local (the older rock-ice models' approach; ngfColumnDict `mixtureWeights concentration`), with "
       "the DEM's layer C_i(z), and `cw-local bulk` with the case's mean C_i throughout.")
+    w("- rockIceFoam: `local chute2D`, `NGF chute2D` = the same scene (granularProperties, theta, H, the "
+      "DEM's C_i(z) as cell values) in rockIceFoam's periodic 2D chute (tutorials/chute2D/segregated as the "
+      "template: 40 cells across the layer, 20 % air above, no-slip base, from rest to 30 s), u sampled "
+      "at the end (`demValidation.run_chute2D`); its time is rockIceFoam's wall time.")
     w("- Pressure: `phi0.6` = P = 0.6 g cos(theta) int rho (the paper); `phiDEM` = P = g cos(theta) "
       "int phi(z) rho with the DEM's measured slab phi(z) (ngfColumnDict `solidFraction`).")
     w("- Coefficient sets: `table1` = Table 1 (gravity-driven) by contact friction; `own` = our fits "
@@ -566,8 +584,12 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
         w("Every queued DEM case is in.")
     ok, why = dv.chute2D_available()
     w("")
-    w("rockIceFoam chute2D: " + ("available; " if ok else why + "; ")
-      + "`validation/profiles/run --chute2D` runs it through `demValidation.run_chute2D`.")
+    if not ok:
+        w(f"rockIceFoam chute2D: {why}; `validation/profiles/run` includes it once it is there.")
+    elif not args.chute2D:
+        w("rockIceFoam chute2D: available, not run here (--ci or --no-chute2D).")
+    else:
+        w("rockIceFoam chute2D: run for every case (rows `local chute2D`, `NGF chute2D`).")
     w("")
     w("## Plots")
     w("")
@@ -586,13 +608,17 @@ def main():
     ap.add_argument("--cases", default="*", help="case names: comma-separated globs")
     ap.add_argument("--repeats", type=int, default=None, help="in-process solve repeats (default 200; ci 1)")
     ap.add_argument("--proc-repeats", type=int, default=None, help="whole-process repeats (default 3; ci 0)")
-    ap.add_argument("--chute2D", action="store_true", help="also rockIceFoam's chute2D")
+    ap.add_argument("--chute2D", action="store_true", default=None,
+                    help="also rockIceFoam's chute2D, 40 cells (default: on, off with --ci)")
+    ap.add_argument("--no-chute2D", dest="chute2D", action="store_false")
     ap.add_argument("--no-plots", action="store_true")
     args = ap.parse_args()
     if args.repeats is None:
         args.repeats = 1 if args.ci else 200
     if args.proc_repeats is None:
         args.proc_repeats = 0 if args.ci else 3
+    if args.chute2D is None:
+        args.chute2D = not args.ci
     t_start = time.perf_counter()
     mach = dv.machine()
     cl = dv.load_cases(args.data, args.cases)
@@ -624,7 +650,7 @@ def main():
               "all": lambda c: True}
     pools = {}
     for g, f in groups.items():
-        for model in ("local", "NGF", "cw-local", "cw-local bulk"):
+        for model in ("local", "NGF", "cw-local", "cw-local bulk", "local chute2D", "NGF chute2D"):
             for cset in SETS:
                 for pr in PRESSURES:
                     pools[(g, model, cset, pr)] = pooled(rows, cases, model, cset, pr, f)

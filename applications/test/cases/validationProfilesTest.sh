@@ -182,4 +182,36 @@ assert os.path.getsize(os.path.join(d, "plots", "pareto.png")) > 10000
 assert "Cheapest setting" in open(os.path.join(d, "README.md")).read()
 PY
 
+# ---- 4. the rockIceFoam chute2D driver of the pipeline (one short run)
+if "$py" - "$v/profiles" >"$tmp/chute.log" 2>&1 <<'PY'
+import sys, tempfile
+sys.path.insert(0, sys.argv[1])
+import demValidation as dv
+ok, why = dv.chute2D_available()
+if not ok:
+    print("SKIP", why)
+    sys.exit(3)
+c = [c for c in dv.load_cases(pattern="rock_t25")][0]
+laws, _ = dv.coefficient_set(c, "table1")
+r, _ = dv.run_chute2D(c, laws, "NGF", tempfile.mkdtemp(), cells=40, end_time=10.0)
+assert r["status"] == "flowing", r
+up = dv.slab_average(c, r["profile"]["z"], r["profile"]["u"])
+# against ngfColumn's NGF on the same scene (T 0.204 against DEM): the
+# 2D chute at 40 cells after 10 s must agree within T 0.03 (measured 0.013;
+# 20 cells: 0.056) and keep alpha = 1
+d = dv.write_case(tempfile.mkdtemp() + "/c", c, laws, "NGF")
+n = dv.run_ngf(d)
+ref = dv.slab_average(c, n["profile"]["z"], n["profile"]["u"])
+m = dv.metrics(ref, up)
+print("T(chute2D vs ngfColumn)", m["T"], "alpha", r["alpha_range"], "wall", r["process_s"])
+assert m["T"] < 0.03 and abs(r["alpha_range"][0] - 1) < 0.01 and abs(r["alpha_range"][1] - 1) < 0.01
+PY
+then pass "chute2D driver: rockIceFoam NGF, rock_t25 scene, 40 cells, 10 s: agrees with ngfColumn (T < 0.03), alpha = 1"
+else
+    rc=$?
+    if [ $rc -eq 3 ]; then echo "SKIP  chute2D driver: $(tail -1 "$tmp/chute.log")"
+    else fail "chute2D driver"; tail -20 "$tmp/chute.log"
+    fi
+fi
+
 finish
