@@ -127,7 +127,7 @@ def dem_final(case):
     if t0 is None or not np.any(ts["t"] >= t0):
         t0 = ts["t"][-1] - 0.1*(ts["t"][-1] - ts["t"][0])
     sel = ts["t"] >= t0
-    return float(np.mean(ts["dCOM_over_fin"][sel])), t0
+    return float(np.nanmean(ts["dCOM_over_fin"][sel])), t0
 
 
 def write_case(case, tmp, closure, nCells, writeInterval):
