@@ -72,6 +72,18 @@ else
     fail "negative endTime"; tail -5 "$b/log"
 fi
 
+# --- no steady state: tan(theta) >= mu2bar (accelerating layer) ------------
+a="$(copyCase "$ROCKICE_PROJECT/tutorials/segregatingColumn/wellMixedR1")"
+setEntry "$a/system/segregatingColumnDict" theta 26
+segregatingColumn -case "$a" > "$a/log" 2>&1
+rc=$?
+if [ $rc -eq 2 ] && grep -q "Nothing written" "$a/log" && [ ! -e "$a/postProcessing" ]
+then
+    pass "accelerating layer (26 deg) reported, exit 2, nothing written"
+else
+    fail "accelerating layer: rc $rc"; tail -3 "$a/log"
+fi
+
 # --- rockIceFoam 2D with sizeDensity ------------------------------------------
 if command -v rockIceFoam >/dev/null 2>&1 \
 && [ -f "$FOAM_USER_LIBBIN/libgranularSegregation.so" ]
