@@ -39,7 +39,9 @@ double localViscosity
 
 double fluidityViscosity(double P, double G)
 {
-    if (!(G > 0))
+    // +inf (without an overflow) for G = 0 and for G so small that P/G
+    // would overflow
+    if (!(G > 0) || G < 1e-300*P)
     {
         return std::numeric_limits<double>::infinity();
     }

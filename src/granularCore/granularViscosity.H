@@ -95,7 +95,8 @@ double localViscosity
     const regularisation& reg
 );
 
-//- Dynamic viscosity of the fluidity model, eta = P/G (+inf for G <= 0)
+//- Dynamic viscosity of the fluidity model, eta = P/G (+inf for G <= 0
+//  or where P/G would overflow)
 double fluidityViscosity(double P, double G);
 
 //- Stress ratio of a viscous state, mu = eta gammaDot/P; P > 0

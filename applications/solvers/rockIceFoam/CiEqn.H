@@ -1,36 +1,59 @@
 // rockIceFoam: ice concentration C_i of the granular phase (mixture
-// contactProbability only), conservative in alpha C_i:
+// contactProbability only),
 //
-//     d(alpha C_i)/dt + div(alphaPhi C_i) + div(F_seg) = 0
+//     d(alpha C_i)/dt + div(alphaPhi C_i + F_seg) = 0,
 //
-// alphaPhi10 is the granular volume flux of the VoF equation just solved,
-// so alpha C_i is transported with the granular phase; F_seg is the
-// segregation model's flux (none: no term). A row stabilisation
-// CiStabilisation*ddt(C_i) (1e-10) keeps air cells (alpha = 0, no flux)
-// non-singular; its effect on the ice volume is below 1e-10 relative.
-// The face fluxes of this equation add the ice's density deficit to the
-// mass flux rhoPhi, consistently with rho = ... + alpha C_i drhoIce.
+// with alphaPhi10 the granular volume flux of the VoF equation just solved
+// (the ice moves with the granular phase) and F_seg the segregation
+// model's flux (none: no term).
+//
+// Discretisation: implicit, in the bounded form that subtracts
+// C_i (d(alpha)/dt + div(alphaPhi)) (zero by the VoF equation):
+//
+//     (alpha0+ + eps)(C_i - C_i0)/dt + div(alphaPhi C_i) - C_i div(alphaPhi) = 0
+//
+// alpha0+ = max(alpha, 0) at the old time, eps = 1e-10. With upwind face
+// values (div(alphaPhi,Ci) Gauss upwind) the matrix is an M-matrix whatever
+// the alpha fluxes, so 0 <= C_i <= 1 everywhere, also in the nearly empty
+// interface cells where the MULES alpha can be slightly negative and its
+// fluxes need not match the cell content (a conservative alpha C_i update
+// then leaves C_i unbounded there, and a negative density follows). The ice
+// volume int(alpha C_i) then changes only by the residual of the alpha
+// equation, the alpha undershoots and eps (below 1e-8 relative per run in
+// the tests). The face fluxes of the equation add the ice's density deficit
+// to the mass flux rhoPhi, consistently with rho = ... + alpha+ C_i drhoIce.
 {
     volScalarField& Ci = CiPtr.ref();
 
-    static const dimensionedScalar CiStabilisation("CiStabilisation", dimless, 1e-10);
+    const dimensionedScalar rDeltaT(1/runTime.deltaT());
+    const volScalarField::Internal alpha0
+    (
+        "alpha0",
+        max(alpha1.oldTime()(), dimensionedScalar(dimless, Zero))
+      + dimensionedScalar("CiStabilisation", dimless, 1e-10)
+    );
 
     fvScalarMatrix CiEqn
     (
-        fvm::ddt(alpha1, Ci)
+        fvm::Sp(rDeltaT*alpha0 - fvc::div(alphaPhi10)(), Ci)
       + fvm::div(alphaPhi10, Ci, "div(alphaPhi,Ci)")
-      + fvm::ddt(CiStabilisation, Ci)
+     ==
+        rDeltaT*alpha0*Ci.oldTime()()
     );
 
     if (segregation->active())
     {
         segregation->correct();
-        CiEqn += segregation->divFlux(Ci);
+        CiEqn += fvc::div(segregation->flux());
     }
 
     CiEqn.solve();
 
     rhoPhi += CiEqn.flux()*drhoIce;
+    if (segregation->active())
+    {
+        rhoPhi += segregation->flux()*drhoIce;
+    }
 
     Info<< "Ice volume fraction of the granular phase = "
         << (fvc::domainIntegrate(alpha1*Ci)/fvc::domainIntegrate(alpha1)).value()

@@ -57,7 +57,8 @@ else
 
 if (CiPtr.valid())
 {
-    rho == alpha1*rho1 + alpha2*rho2 + alpha1*CiPtr()*drhoIce;
+    rho == alpha1*rho1 + alpha2*rho2
+      + max(alpha1, scalar(0))*CiPtr()*drhoIce;
 }
 else
 {

@@ -103,7 +103,10 @@ volScalarField rho
 );
 if (CiPtr.valid())
 {
-    rho == alpha1*rho1 + alpha2*rho2 + alpha1*CiPtr()*drhoIce;
+    mesh.setFluxRequired(CiPtr().name());
+    CiPtr().oldTime();
+    rho == alpha1*rho1 + alpha2*rho2
+      + max(alpha1, scalar(0))*CiPtr()*drhoIce;
 }
 rho.oldTime();
 
@@ -166,11 +169,6 @@ if (p_rgh.needReference())
 
 mesh.setFluxRequired(p_rgh.name());
 mesh.setFluxRequired(alpha1.name());
-if (CiPtr.valid())
-{
-    // CiEqn.flux() adds the ice's density deficit to rhoPhi
-    mesh.setFluxRequired(CiPtr().name());
-}
 
 // The viscosities again, now that p exists (the transport model was built
 // before it, with P = pMin)

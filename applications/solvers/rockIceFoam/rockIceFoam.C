@@ -39,9 +39,9 @@ Description
         mu(I) (Eq. 1) or the non-local fluidity (Eqs. 6-9, field G);
       - mixture oneSpecies | contactProbability: with contactProbability
         the ice concentration C_i of the solids is transported with the
-        granular phase, d(alpha C_i)/dt + div(alphaPhi C_i) + div(F_seg) = 0
-        (CiEqn.H), sets the mixture rheology (Eqs. 2-5) and the bulk
-        density phi rho(C_i);
+        granular phase, d(alpha C_i)/dt + div(alphaPhi C_i + F_seg) = 0
+        (CiEqn.H, bounded), sets the mixture rheology
+        (Eqs. 2-5) and the bulk density phi rho(C_i);
       - segregation: the run-time selected segregationModel giving F_seg
         (libsegregation; none: no term).
     An effect that is off allocates no field and solves no equation.

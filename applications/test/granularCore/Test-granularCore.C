@@ -350,6 +350,7 @@ TEST(granularViscosity, fluidityViscosityIsTheLocalLawAtGLoc)
         EXPECT_NEAR(stressRatio(eta, gammaDot, P), mu, 1e-13);
     }
     EXPECT_TRUE(std::isinf(fluidityViscosity(P, 0)));
+    EXPECT_TRUE(std::isinf(fluidityViscosity(P, 1e-310)));   // no overflow trap
 }
 
 

@@ -25,9 +25,11 @@ Description
 
     Interface:
       - active(): false means the solver adds no term (model none);
-      - divFlux(alpha, Ci): the matrix of div(F_seg) (implicit and/or
-        explicit parts), added to the C_i equation;
-      - correct(): called once per time step before the C_i equation.
+      - flux(): F_seg, the ice volume flux through the faces [m3/s],
+        added to the advective flux alphaPhi C_i,f of the (explicit,
+        conservative) alpha C_i update; a model keeps its own time-step
+        limit (e.g. a diffusive part) within the solver's Courant limit;
+      - correct(): called once per time step before the C_i update.
 
 SourceFiles
     segregationModel.C
@@ -40,7 +42,6 @@ SourceFiles
 
 #include "volFields.H"
 #include "surfaceFields.H"
-#include "fvMatrices.H"
 #include "runTimeSelectionTables.H"
 
 namespace Foam
@@ -102,8 +103,9 @@ public:
     virtual void correct()
     {}
 
-    //- div(F_seg) as a matrix for Ci (only called when active())
-    virtual tmp<fvScalarMatrix> divFlux(volScalarField& Ci) const = 0;
+    //- The segregation flux F_seg of ice volume through the faces [m3/s]
+    //  (only called when active())
+    virtual tmp<surfaceScalarField> flux() const = 0;
 
     //- Re-read the coefficients
     virtual bool read(const dictionary& coeffs);

@@ -22,11 +22,11 @@ Foam::segregationModels::none::none
 {}
 
 
-Foam::tmp<Foam::fvScalarMatrix>
-Foam::segregationModels::none::divFlux(volScalarField& Ci) const
+Foam::tmp<Foam::surfaceScalarField>
+Foam::segregationModels::none::flux() const
 {
     FatalErrorInFunction
         << "segregation none has no flux term (active() is false)"
         << exit(FatalError);
-    return tmp<fvScalarMatrix>::New(Ci, dimVolume/dimTime);
+    return tmp<surfaceScalarField>();
 }

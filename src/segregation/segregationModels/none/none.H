@@ -48,7 +48,7 @@ public:
     }
 
     //- FatalError: never called for an inactive model
-    virtual tmp<fvScalarMatrix> divFlux(volScalarField& Ci) const;
+    virtual tmp<surfaceScalarField> flux() const;
 };
 
 } // End namespace segregationModels
