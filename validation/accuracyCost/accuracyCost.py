@@ -424,6 +424,25 @@ def main():
             w(f"- {lab}: **{model}, {mesh}, N = {N}**: T = {m['T']:.3f} (worst case {m['max_T']:.3f}), "
               f"{tt}, **{dem_wall/t:.2g} times cheaper than the DEM** ({dem_wall:.0f} s).")
     w("")
+    w("Per case (each case's own T; times of that case):")
+    w("")
+    w("| case | DEM wall [s] | cheapest by solve time | T | solve | DEM / solve | cheapest by process time | T | "
+      "process | DEM / process |")
+    w("|---|---|---|---|---|---|---|---|---|---|")
+    for name, c in cases.items():
+        rr = [r for r in rows if r["case"] == name and "T" in r and r["T"] <= 0.1]
+        cell = []
+        for tk in ("solve_s", "process_s"):
+            if rr:
+                b = min(rr, key=lambda r: r[tk])
+                tt = f"{b[tk]*1e6:.1f} us" if tk == "solve_s" and b["solver"] == "ngfColumn" else f"{b[tk]:.3g} s"
+                cell.append(f"{b['model']} {b['mesh']} N = {b['N']} | {b['T']:.3f} | {tt} | {c.wall_s/b[tk]:.2g}")
+            else:
+                best = min((r for r in rows if r["case"] == name and "T" in r), key=lambda r: r["T"])
+                cell.append(f"none reaches T <= 0.1 (best {best['model']} {best['mesh']} N = {best['N']}) | "
+                            f"{best['T']:.3f} | - | -")
+        w(f"| {name} | {c.wall_s:.0f} | {cell[0]} | {cell[1]} |")
+    w("")
     w("## Plots")
     w("")
     w("- `plots/pareto.png`: T against wall time of every setting (pooled), the Pareto front, T = 0.1 and "

@@ -195,7 +195,9 @@ def plot_case(case, rows, path):
         a0.set_xlabel("C_i, phi")
         a0.set_ylabel("z / H")
         a0.legend(fontsize=7, loc="lower right")
-        a0.set_title(SET_NAMES[cset], fontsize=9)
+        nts = next((r["notes"] for r in rows if r["case"] == case.name and r["set"] == cset and r.get("notes")), [])
+        fb = sorted({n.split(":")[0] for n in nts})
+        a0.set_title(SET_NAMES[cset] + (f" (Table 1 for {', '.join(fb)})" if fb else ""), fontsize=9)
         for ax in (a1, a2):
             if case.flowing:
                 ax.plot(ul, zl, "o", mfc="none", mec="k", ms=6, label="DEM", zorder=5)
@@ -522,9 +524,12 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
     w("")
     w("## Pressure model: phi = 0.6 against the DEM's phi(z)")
     w("")
-    w("| case | DEM phi (core) | DEM mu = tau/P (core) | tan theta | rms (P_model - P_DEM)/P_DEM, phi 0.6 | "
-      "same, DEM phi(z) | T NGF own phi 0.6 | T NGF own DEM phi |")
-    w("|---|---|---|---|---|---|---|---|")
+    w("`P_DEM / weight`: the DEM's P = s_zz against the weight of the DEM's own solids above each slab "
+      "centre, g cos(theta) sum phi rho dz (1 in a steady uniform layer; a check of the DEM data).")
+    w("")
+    w("| case | DEM phi (core) | DEM mu = tau/P (core) | tan theta | P_DEM / weight (core) | "
+      "rms (P_model - P_DEM)/P_DEM, phi 0.6 | same, DEM phi(z) | T NGF own phi 0.6 | T NGF own DEM phi |")
+    w("|---|---|---|---|---|---|---|---|---|")
     for c in cases.values():
         if not c.flowing:
             continue
@@ -539,8 +544,12 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
             Pm = np.interp(c.zeta[m], r["profile"]["zOverH"], r["profile"]["P"])
             Pd = c.p["P"][m]
             d[pr] = (float(np.sqrt(np.mean(((Pm - Pd)/Pd)**2))), r.get("T", float("nan")))
+        wgt = np.nan_to_num(c.p["phi"]*c.p["rho"])*c.g*math.cos(math.radians(c.theta))*c.h
+        above = np.cumsum(wgt[::-1])[::-1] - 0.5*wgt
+        mm = c.core & np.isfinite(c.p["P"]) & (above > 0)
+        ratio = float(np.mean(c.p["P"][mm]/above[mm])) if mm.any() else float("nan")
         w(f"| {c.name} | {c.core_mean('phi'):.3f} | {c.core_mean('mu'):.3f} | "
-          f"{math.tan(math.radians(c.theta)):.3f} | {fmt(d['phi0.6'][0])} | {fmt(d['phiDEM'][0])} | "
+          f"{math.tan(math.radians(c.theta)):.3f} | {fmt(ratio)} | {fmt(d['phi0.6'][0])} | {fmt(d['phiDEM'][0])} | "
           f"{fmt(d['phi0.6'][1])} | {fmt(d['phiDEM'][1])} |")
     w("")
     w("## Single-phase rheology check (issue 7 item 4)")
