@@ -196,9 +196,30 @@ def run_model(case, tmp, closure, nCells):
         return {"ok": False, "message": (p.stdout + p.stderr).strip().splitlines()[-3:],
                 "wall_s": wall}
     out = os.path.join(d, "postProcessing", "segregatingColumn")
+    ngf = run_ngf_on_dem_ci(case, d) if "prof" in case else None
     return {"ok": True, "ts": read_csv(os.path.join(out, "timeseries.csv")),
             "prof": read_csv(os.path.join(out, "profile.csv")), "wall_s": wall,
-            "log": p.stdout}
+            "log": p.stdout, "ngfDemCi": ngf}
+
+
+def run_ngf_on_dem_ci(case, d):
+    """ngfColumn (NGF, same materials) on the DEM's own final C_i(z): the
+    error of the column alone, without the predicted segregation"""
+    pr = case["prof"]
+    zc = (pr["z"] - case["z_bed"])/case["H"]
+    inside = (zc > 0) & (zc < 1)
+    with open(os.path.join(d, "constant", "CiProfile"), "w") as f:
+        for a, c in zip(zc[inside], pr["C_i"][inside]):
+            f.write(f"{a:.10g} {min(max(c, 0.0), 1.0):.10g}\n")
+    with open(os.path.join(d, "system", "ngfColumnDict"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class dictionary; object ngfColumnDict; }\n")
+        f.write(f"theta {case['theta']:.10g};\nH {case['H']:.10g};\ng {case['g']:.10g};\n"
+                "nCells 400;\nmesh uniform;\npressure lithostatic;\n"
+                "concentration { type table; file \"constant/CiProfile\"; normalised true; }\n")
+    p = subprocess.run(["ngfColumn", "-case", d, "-quiet"], capture_output=True, text=True)
+    if p.returncode != 0:
+        return None
+    return read_csv(os.path.join(d, "postProcessing", "ngfColumn", "profile.csv"))
 
 
 def slab_mean(z, u, lo, hi):
@@ -245,6 +266,21 @@ def compare(case, model):
         res["RMSLE"] = float(np.sqrt(np.mean((np.log(u_dem) - np.log(um))**2)))
         rms = lambda x: float(np.sqrt(np.mean(x**2)))
         res["T"] = rms(u_dem - u_mod)/(rms(u_dem) + rms(u_mod))
+    if flowing.sum() > 0:
+        k = np.argmax(flowing)
+        res["base_Ci_dem"] = float(pr["C_i"][k])
+        res["base_Ci_model"] = slab_mean(mpr["z"], mpr["Ci"], pr["z_lo"][k] - case["z_bed"],
+                                         pr["z_hi"][k] - case["z_bed"])
+        res["base_u_dem"] = float(u_dem[0])
+        res["base_u_model"] = float(u_mod[0])
+    ngf = model.get("ngfDemCi")
+    if ngf is not None and flowing.sum() > 0:
+        u_ngf = np.array([slab_mean(ngf["z"], ngf["u"], lo - case["z_bed"], hi - case["z_bed"])
+                          for lo, hi in zip(pr["z_lo"][flowing], pr["z_hi"][flowing])])/uH
+        un = np.maximum(u_ngf, ZERO_SPEED)
+        rms = lambda x: float(np.sqrt(np.mean(x**2)))
+        res["RMSLE_ngfDemCi"] = float(np.sqrt(np.mean((np.log(u_dem) - np.log(un))**2)))
+        res["T_ngfDemCi"] = rms(u_dem - u_ngf)/(rms(u_dem) + rms(u_ngf))
     res["_plot"] = {"zc": zc, "flowing": flowing, "u_dem": pr["u"]/uH, "Ci_dem": pr["C_i"],
                     "u_mod_slab": u_mod, "tH": tH, "uH": uH}
     return res
@@ -273,6 +309,11 @@ def plot_case(case, model, res, path):
     ax[2].semilogx(res["_plot"]["u_dem"][fl], zc[fl]/H, "ko", ms=4, label="DEM")
     ax[2].semilogx(np.maximum(model["prof"]["uOverSqrtGH"], 1e-6), model["prof"]["zOverH"],
                    "r-", label="model")
+    if model.get("ngfDemCi") is not None:
+        ngf = model["ngfDemCi"]
+        ax[2].semilogx(np.maximum(ngf["uOverSqrtGH"], 1e-6), ngf["zOverH"], "b--", lw=0.8,
+                       label="NGF on DEM C_i")
+    ax[2].legend(fontsize=8)
     ax[2].set_xlabel("u / sqrt(gH) (final)")
     ax[2].set_ylim(0, 1.05)
     ax[2].set_title(f"RMSLE {res.get('RMSLE', float('nan')):.2f}, T {res.get('T', float('nan')):.2f}")
@@ -329,8 +370,8 @@ def write_readme(path, args, rows, skipped, closure, t_total, preds=None):
                  "`run --ci` (ctest `case.segregationValidationTest`) on a synthetic case.\n")
     else:
         L.append("| case | R | C_i | theta | mu_ri | DEM steady | dCOM/dCOM_fin DEM | model | t_seg DEM | model | "
-                 "layers | RMSLE | T | model wall [s] |")
-        L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+                 "layers | RMSLE | T | NGF on DEM C_i: RMSLE | T | model wall [s] |")
+        L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         for r in rows:
             if not r["ok"]:
                 L.append(f"| {r['case']} | {r['R']:g} | {r['Ci']:g} | {r['theta']:g} | {r['mu_ri']:g} | "
@@ -339,9 +380,20 @@ def write_readme(path, args, rows, skipped, closure, t_total, preds=None):
             L.append(f"| {r['case']} | {r['R']:g} | {r['Ci']:g} | {r['theta']:g} | {r['mu_ri']:g} | "
                      f"{r['steady']} | {f3(r['dem_dCOM'])} | {f3(r['model_dCOM'])} | {f0(r['dem_t_seg'])} | "
                      f"{f0(r['model_t_seg'])} | {r.get('layers', 0)} | {f3(r.get('RMSLE', float('nan')))} | "
-                     f"{f3(r.get('T', float('nan')))} | {r['wall_s']:.1f} |")
+                     f"{f3(r.get('T', float('nan')))} | {f3(r.get('RMSLE_ngfDemCi', float('nan')))} | "
+                     f"{f3(r.get('T_ngfDemCi', float('nan')))} | {r['wall_s']:.1f} |")
         L.append("")
         L.append("Plots: " + ", ".join(f"[{r['case']}](plots/{r['case']}.png)" for r in rows if r["ok"]) + "\n")
+        sens = [r for r in rows if r.get("sensitivity")]
+        if sens:
+            L.append("Sensitivity (one closure change at a time): model dCOM/dCOM_fin / t_seg / T\n")
+            names = [v for v, _ in SENSITIVITY]
+            L.append("| case | " + " | ".join(names) + " |")
+            L.append("|---|" + "---|"*len(names))
+            for r in sens:
+                L.append(f"| {r['case']} | " + " | ".join(
+                    f"{f3(v['dCOM'])} / {f0(v['t_seg'])} / {f3(v['T'])}" for v in r["sensitivity"]) + " |")
+            L.append("")
         same = [r for r in rows if r["ok"] and np.sign(r["dem_dCOM"]) == np.sign(r["model_dCOM"])]
         L.append(f"Direction of segregation (sign of Delta COM) right in {len(same)} of "
                  f"{sum(r['ok'] for r in rows)} cases.\n")
@@ -378,9 +430,21 @@ def write_readme(path, args, rows, skipped, closure, t_total, preds=None):
              "R = 2, C_i = 0.2 (Cui et al. Fig. 3b) needs kappa > 0 (the closure's asymmetry; Duan et al. 2021 "
              "report the concentration-dependent direction) together with a size term comparable to the "
              "density term (frictionFactor); the prediction table below shows which combinations give it.")
-    L.append("- The shear rate is quasi-steady (the steady NGF column on the current C_i): the DEM's start-up from "
-             "rest, where the layer accelerates, is not modelled, so early segregation is faster in the model; "
-             "t_seg compares the whole approach, not only the closure.")
+    L.append("- The shear rate is quasi-steady (the steady NGF column on the current C_i): the DEM's transient "
+             "(acceleration from rest, then, below the rocks' stopping angle, the slowing down of the layer as "
+             "its base turns rock-rich) is not modelled; t_seg compares the whole approach, not only the "
+             "closure.")
+    for r in rows:
+        if not r["ok"] or "RMSLE_ngfDemCi" not in r:
+            continue
+        L.append(f"- {r['case']}: NGF on the DEM's own final C_i(z) gives RMSLE {f3(r['RMSLE_ngfDemCi'])}, "
+                 f"T {f3(r['T_ngfDemCi'])}, against {f3(r['RMSLE'])}, {f3(r['T'])} with the predicted C_i(z): "
+                 "the RMSLE is mostly the column's (its creeping base is slower than the DEM's), the rest of T "
+                 "is the predicted segregation. Lowest flowing slab: C_i DEM "
+                 f"{f3(r['base_Ci_dem'])}, model {f3(r['base_Ci_model'])}; u/sqrt(gH) DEM "
+                 f"{r['base_u_dem']:.2g}, model {r['base_u_model']:.2g}: a base that hardly shears hardly "
+                 "segregates, which caps the model's final Delta COM (a larger C_S speeds the approach, see the "
+                 "sensitivity table, but raises the final level less).")
     L.append("- u(z) inherits the errors of the NGF column itself (see validation/profiles: basal shear, "
              "phi = 0.6) on top of the predicted C_i(z): compare the RMSLE/T here with validation/profiles' "
              "NGF on the DEM's own C_i(z) to separate the two.")
@@ -437,6 +501,25 @@ def synthetic_ci(outdir, tmp, closure, nCells):
           np.array([0.0, 0.0]), np.array([0.0, 0.0]), u, np.ones_like(z), 0.5)
     shutil.rmtree(os.path.join(tmp, base["name"]))
     return data
+
+
+SENSITIVITY = [("CS x2", {"CS": 0.52}), ("CD x1.5", {"CD": 0.1215}), ("A /2", {"A": 0.021}),
+               ("A x2", {"A": 0.084}), ("f 0.55, kappa 0.8", {"frictionFactor": 0.55, "kappa": 0.8})]
+
+
+def sensitivity(case, tmp, closure, nCells):
+    """Final dCOM/dCOM_fin, t_seg and T of one DEM case for closure changes
+    (one at a time, relative to the closure of the run)"""
+    out = []
+    for name, over in SENSITIVITY:
+        c = dict(closure)
+        c.update(over)
+        m = run_model(case, tmp, c, nCells)
+        r = compare(case, m)
+        out.append({"variant": name, "dCOM": r.get("model_dCOM", float("nan")),
+                    "t_seg": r.get("model_t_seg", float("nan")), "RMSLE": r.get("RMSLE", float("nan")),
+                    "T": r.get("T", float("nan"))})
+    return out
 
 
 def queued_mixtures(path):
@@ -524,6 +607,8 @@ def main():
                 continue
             model = run_model(case, tmp, closure, args.nCells)
             res = compare(case, model)
+            if not args.ci:
+                res["sensitivity"] = sensitivity(case, tmp, closure, args.nCells)
             rows.append(res)
             cases.append(case)
             models.append(model)
