@@ -141,6 +141,12 @@ Foam::segregationModels::sizeDensity::sizeDensity
         IOobject("alphaDSeg", alpha.time().timeName(), alpha.mesh()),
         alpha.mesh(),
         dimensionedScalar(dimArea/dimTime, Zero)
+    ),
+    F_
+    (
+        IOobject("FSeg", alpha.time().timeName(), alpha.mesh()),
+        alpha.mesh(),
+        dimensionedScalar(dimVolume/dimTime, Zero)
     )
 {
     readCoeffs(coeffs);
@@ -230,6 +236,8 @@ void Foam::segregationModels::sizeDensity::correct()
             << ", diffusion number " << di << "; both must stay below 1)"
             << endl;
     }
+
+    updateFlux();
 }
 
 
@@ -280,15 +288,14 @@ Foam::segregationModels::sizeDensity::divFlux(volScalarField& Ci) const
 }
 
 
-Foam::tmp<Foam::surfaceScalarField>
-Foam::segregationModels::sizeDensity::flux() const
+void Foam::segregationModels::sizeDensity::updateFlux()
 {
     const fvMesh& mesh = Ci_.mesh();
     const surfaceScalarField phiSeg(upwindedVelocityFlux(Ci_));
 
     // C_i from the cell the flux comes from
-    tmp<surfaceScalarField> tF(new surfaceScalarField("FSeg", phiSeg));
-    surfaceScalarField& F = tF.ref();
+    surfaceScalarField& F = F_;
+    F = phiSeg;
     const labelUList& own = mesh.owner();
     const labelUList& nei = mesh.neighbour();
     forAll(own, f)
@@ -316,7 +323,13 @@ Foam::segregationModels::sizeDensity::flux() const
 
     // Shear-induced diffusion (alphaD_ is zero on non-coupled patches)
     F -= alphaD_*fvc::snGrad(Ci_)*mesh.magSf();
-    return tF;
+}
+
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::segregationModels::sizeDensity::flux() const
+{
+    return tmp<surfaceScalarField>::New("FSeg", F_);
 }
 
 

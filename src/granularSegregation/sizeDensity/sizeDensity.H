@@ -82,6 +82,14 @@ class sizeDensity
     mutable surfaceScalarField phiQ_;
     mutable surfaceScalarField alphaD_;
 
+    //- F_seg of the current step, computed by correct() from the C_i of
+    //  that moment, so that every flux() call of a step (the C_i equation
+    //  and the mass flux) returns the same face flux
+    surfaceScalarField F_;
+
+    //- Compute F_ from phiQ_, alphaD_ and the current C_i
+    void updateFlux();
+
     void readCoeffs(const dictionary& coeffs);
 
     //- The advective face flux q (1 - C_down) (C_up follows from the
@@ -114,8 +122,8 @@ public:
     virtual tmp<fvScalarMatrix> divFlux(volScalarField& Ci) const;
 
     //- F_seg through the faces [m3/s], explicit: q C_up (1 - C_down)
-    //  - alpha_f D_f snGrad(C_i) |S_f| (the interface of an explicit,
-    //  conservative alpha C_i update). Stable for a time step below
+    //  - alpha_f D_f snGrad(C_i) |S_f| with the C_i of the last correct()
+    //  (the face-flux interface of the C_i equation). Stable for a time step below
     //  dz/(2 max|q/|S_f||) and dz^2/(2 max D); correct() warns when the
     //  current step exceeds them.
     virtual tmp<surfaceScalarField> flux() const;
