@@ -20,13 +20,16 @@ Description
 
     Discretisation (as in granularCore::segregatingColumn): on each face
     between cells a and b, with q = alpha_f gammaDot_f S(C_f) (e_up . S_f),
-    the flux is q C_up (1 - C_down) (up/down in the direction of q): the
-    upwinded C_i with fvm::div (scheme "div(phiSeg,Ci)", to be upwind for
-    boundedness) and (1 - C_i) from the downwind cell, explicit. alpha_f is
-    the smaller of the two cells' granular fractions, so nothing segregates
-    into air; there is no segregation flux through non-coupled boundaries.
-    Diffusion: fvm::laplacian(alpha_f D_f, C_i) (zero flux through walls
-    with a zeroGradient C_i).
+    the flux is q C_up (1 - C_down) (up/down in the direction of q: the
+    moving species leaves a cell only where it is present and enters one
+    only where there is room), minus alpha_f D_f snGrad(C_i) |S_f|. alpha_f
+    is the smaller of the two cells' granular fractions, so nothing
+    segregates into air; there is no segregation flux through non-coupled
+    boundaries. flux() returns this face flux, computed once per step by
+    correct() (explicit; correct() warns when the time step exceeds its
+    Courant / diffusion limits). divFlux() is the implicit variant for an
+    implicit C_i equation (upwinded C_i with fvm::div, scheme
+    "div(phiSeg,Ci)", and fvm::laplacian, "laplacian(DSeg,Ci)").
 
     Species diameters and densities come from species { rock {d; rho;}
     ice {d; rho;} } of constant/granularProperties.
