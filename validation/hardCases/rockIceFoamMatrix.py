@@ -310,7 +310,7 @@ def check(folder, c):
             if ci.min() < 0 or ci.max() > 1:
                 return False, f"C_i outside [0, 1] at {t}: {ci.min():.3g} .. {ci.max():.3g}"
     if aLo < -1e-6 or aHi > 1 + 1e-6:
-        return False, f"alpha.granular outside [0, 1] (1e-6): {aLo:.3g} .. {aHi:.4g}"
+        return False, f"alpha.granular outside [0, 1] (1e-6): {aLo:.3g} .. {aHi:.8g}"
     if gMin < 0:
         return False, f"min G = {gMin:.3e} < 0"
     if dVol > 1e-6 or dIce > 1e-6:
