@@ -200,10 +200,11 @@ def plot(settings, dem_wall, path, group_label):
     if any("chute2D" in k[0] for k in settings):
         axs[0].plot([], [], "D", color="k", label="rockIceFoam chute2D, 30 s")
         axs[0].plot([], [], "v", color="k", label="rockIceFoam chute2D, 10 s")
-    axs[0].legend(fontsize=7, loc="lower left")
+    h, l = axs[0].get_legend_handles_labels()
+    fig.legend(h, l, fontsize=7, loc="lower center", ncol=6, frameon=False)
     fig.suptitle(f"Accuracy against cost: ngfColumn N = 10 ... 1e4, rockIceFoam chute2D ({group_label}); "
                  "DEM wall time from the reference data", fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.1, 1, 1))
     fig.savefig(path, dpi=100)
     plt.close(fig)
 

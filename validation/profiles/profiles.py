@@ -246,7 +246,8 @@ def plot_scatter(cases, rows, cset, path):
             if not r:
                 continue
             up = np.maximum(r[0]["u_pred"], lo)
-            ax.plot(c.u_layers, up, markers[k % len(markers)], mfc="none", ms=5, label=name)
+            ax.plot(c.u_layers, up, markers[k % len(markers)], mfc="none", ms=5, label=name,
+                    color=plt.cm.tab10(k % 10))
         ax.plot([lo, 10], [lo, 10], "k--", lw=1)
         ax.set_xscale("log")
         ax.set_yscale("log")
@@ -456,7 +457,7 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
     w("")
     w("## Over all cases (pooled layers)")
     w("")
-    w("| cases | model | coefficients | pressure | cases | layers | RMSLE | T | worst case T |")
+    w("| group | model | coefficients | pressure | cases | layers | RMSLE | T | worst case T |")
     w("|---|---|---|---|---|---|---|---|---|")
     for (grp, model, cset, pr), m in pools.items():
         if m:
