@@ -438,7 +438,7 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
     w("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         c = cases[r["case"]]
-        dem = c.describe() + ("; DEM static" if c.static else "")
+        dem = c.describe() + ("; DEM static" if c.static else "") + ("" if c.steady else "; DEM not steady")
         out = r["status"]
         if r["status"] == "noSteadyState":
             out = "no steady state"
@@ -470,9 +470,12 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
           "yet: no mixture case in the DEM data**.")
     else:
         best = min(mixp, key=lambda m: m["max_T"])
+        nq = len([n for n in dv.queued_cases() if n.startswith("mix")])
+        unsteady = [n for n, c in cases.items() if c.species == "mixture" and not c.steady]
         w(f"Target of issue 7 (T <= 0.1 over all mixture cases, NGF with DEM C_i(z)): best worst-case "
-          f"T = {best['max_T']:.3f} over {best['cases']} mixture cases: "
-          + ("**met**." if best["max_T"] <= 0.1 else "**not met** (gap measured above)."))
+          f"T = {best['max_T']:.3f} over the {best['cases']} mixture case(s) in so far (of {nq} queued): "
+          + ("**met so far**" if best["max_T"] <= 0.1 else "**not met** (gap measured above)")
+          + (f"; DEM not steady by its criterion: {', '.join(unsteady)}" if unsteady else "") + ".")
     w("")
     w("## Creeping layers: where the local model fails")
     w("")
