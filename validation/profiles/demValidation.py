@@ -508,8 +508,16 @@ def run_chute2D(case, laws, model, workdir, cells=40, end_time=30.0, max_dt=0.02
         or (dd == CHUTE2D and n.replace(".", "").isdigit())])
     one = case.species != "mixture"
     th = math.radians(case.theta)
-    open(os.path.join(d, "constant", "granularProperties"), "w").write(
-        granular_properties(case, laws, rheology, mixture))
+    gp = granular_properties(case, laws, rheology, mixture)
+    if rheology == "local":
+        # The local models run as the local tutorials do (chute2D rock and
+        # wellMixed): mu(I) evaluated on the faces and the SIMPLEC pressure
+        # coefficient. With interpolated face viscosity and interFoam's
+        # coupling the static zones at nuMax lose continuity on fine meshes
+        # (alpha.granular 0.3-1.6 at 80-160 cells; issue 5).
+        gp += "faceViscosity faceRheology;\n"
+        _sub(os.path.join(d, "system", "fvSolution"), r"(PIMPLE\s*\{)", r"\g<1>\n    consistent          yes;")
+    open(os.path.join(d, "constant", "granularProperties"), "w").write(gp)
     _sub(os.path.join(d, "constant", "g"), r"value\s+\([^)]*\);",
          f"value           ({case.g*math.sin(th):.10g} 0 {-case.g*math.cos(th):.10g});")
     rho = PHI_PAPER*(case.rho_i if case.species == "ice" else case.rho_r)

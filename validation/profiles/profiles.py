@@ -484,7 +484,10 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
     w("- rockIceFoam: `local chute2D`, `NGF chute2D` = the same scene (granularProperties, theta, H, the "
       "DEM's C_i(z) as cell values) in rockIceFoam's periodic 2D chute (tutorials/chute2D/segregated as the "
       "template: 40 cells across the layer, 20 % air above, no-slip base, from rest to 30 s), u sampled "
-      "at the end (`demValidation.run_chute2D`); its time is rockIceFoam's wall time.")
+      "at the end (`demValidation.run_chute2D`); its time is rockIceFoam's wall time. The local "
+      "model runs as the local tutorials do (chute2D rock, wellMixed): `faceViscosity faceRheology` "
+      "and `PIMPLE { consistent yes; }`; NGF as the segregated tutorial (harmonic face viscosity, "
+      "interFoam's pressure coupling).")
     w("- Pressure: `phi0.6` = P = 0.6 g cos(theta) int rho (the paper); `phiDEM` = P = g cos(theta) "
       "int phi(z) rho with the DEM's measured slab phi(z) (ngfColumnDict `solidFraction`).")
     w("- Coefficient sets: `table1` = Table 1 (gravity-driven) by contact friction; `own` = our fits "
