@@ -107,9 +107,9 @@ def study_chute2D(case, fits, cset, tmp, cells, ngf_rows, short_end=10.0, models
     discretisation error: ngfColumn's solution of the same model at the
     largest N (surface-graded; T_fine), and rockIceFoam's own finest bounded
     run of this sweep (30 s; T_fine2D; a run whose alpha.granular left
-    ALPHA_BOUNDS is broken and never the reference). NGF runs first (the
-    local model is unstable at 80 cells on some cases: its alpha range is
-    reported, not fixed here)."""
+    ALPHA_BOUNDS is broken and never the reference). The local models run
+    with face rheology and the SIMPLEC coupling (demValidation.run_chute2D),
+    which keeps them bounded on fine meshes."""
     laws, _ = dv.coefficient_set(case, cset, fits)
     rows = []
     for model in models:
@@ -455,7 +455,9 @@ def main():
           "same case and model (`ref` column). A run is bounded when the layer's alpha.granular stays in "
           f"[{ALPHA_BOUNDS[0]}, {ALPHA_BOUNDS[1]}]; one outside (alpha out of [0, 1]) is **broken**: "
           "reported as measured, never the reference, left out of the cost exponent and of the cheapest "
-          "setting (the local model's instability at 80 cells is being fixed on another branch).")
+          "setting. The local models run with `faceViscosity faceRheology` and `consistent yes` (as the "
+          "local tutorials); with interpolated face viscosity and interFoam's coupling they broke at 80-160 "
+          "cells (alpha.granular 0.3-1.6).")
         w("")
         w("| case | model | setting | cells | T vs DEM | RMSLE vs DEM | T vs ngfColumn (same model) | "
           "T vs finest chute2D | RMSLE vs finest chute2D | ref | wall [s] | steps | alpha min - max | "
