@@ -23,6 +23,21 @@
 #     1e-9, on which the periodic body force (rho - rho_air) gPeriodic acts
 #     almost as free fall against the air's viscosity alone, so round-off
 #     in that residual is amplified (a known weakness: issue 5 report).
+#  3. the same two decompositions (and the same tolerances) with the face
+#     rheology, granularProperties faceViscosity faceRheology, on copies of
+#     tutorials/chute2D/wellMixed (local mu(I), C_i 0.5, SIMPLEC coupling):
+#     the face strain rate is the interpolated cell gradient with its
+#     normal part from the two cell values across the face, and the face
+#     P and C_i are interpolated, so on a processor face every one of these
+#     comes from the neighbour processor's cells (items 1-2 cover only the
+#     interpolated face viscosity of the NGF tutorial). Only the z split
+#     is counted: a 4-column layer with the face rheology is not
+#     x-uniform in serial either (measured on the matrix's local C_i step
+#     case, which is wellMixed edited: the x-range of U_z grows from
+#     round-off by about x2.7 per step from 0.03 s and alpha.granular
+#     varies by 0.8 across x by 3 s; validation/hardCases/columnsGrowth.py
+#     --case "step 0.3/0.95 local"), the open problem of the NGF 4 columns
+#     (issue 5), so its x split is printed, not counted.
 # The run is 2 s of the start-up (u grows from rest, the strongest
 # transient). The machine is shared: one case at a time.
 . "$ROCKICE_PROJECT/applications/test/cases/testFunctions.sh"
@@ -38,9 +53,9 @@ then
     export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 fi
 
-prepare() {  # name nx -> meshed case $work/name with nx columns
+prepare() {  # name nx [tutorial] -> meshed case $work/name with nx columns
     local c="$work/$1"
-    cp -r "$tut/segregated" "$c"
+    cp -r "$tut/${3:-segregated}" "$c"
     (
         cd "$c" || exit 1
         rm -rf 0 && cp -r 0.orig 0
@@ -91,8 +106,13 @@ dU = np.abs(Ua - Ub).max(axis=1)/np.abs(Ua).max()
 out = [dU[gran].max()]
 for n in ("alpha.granular", "Ci"):
     out.append(np.abs(f(a, n) - f(b, n)).max())
-Ga, Gb = f(a, "G"), f(b, "G")
-out.append(np.abs(Ga - Gb).max()/max(np.abs(Ga).max(), 1e-300))
+# G: NGF only (the local rheology has no fluidity field)
+import os
+if os.path.isfile(f"{a}/{t}/G"):
+    Ga, Gb = f(a, "G"), f(b, "G")
+    out.append(np.abs(Ga - Gb).max()/max(np.abs(Ga).max(), 1e-300))
+else:
+    out.append(0.0)
 out.append(dU[~gran].max() if (~gran).any() else 0.0)
 print(" ".join(f"{x:.2e}" for x in out))
 PY
@@ -115,8 +135,8 @@ prepare twiceA 1 && prepare twiceB 1 && serial twiceA && serial twiceB && {
 }
 
 # 2. 1 against 2 ranks
-decomp() {  # folder nx n label
-    prepare "$1.serial" "$2" && prepare "$1.parallel" "$2" \
+decomp() {  # folder nx n label [known] [tutorial]
+    prepare "$1.serial" "$2" "${6:-}" && prepare "$1.parallel" "$2" "${6:-}" \
         && serial "$1.serial" && parallel "$1.parallel" "$3" \
         || { fail "1 vs 2 ranks, $4: no result"; return; }
     read -r dU dA dC dG dAir <<< "$(compare "$work/$1.serial" "$work/$1.parallel")"
@@ -136,5 +156,9 @@ decomp columnZ 1 "1 1 2" "1 column split in z"
 # atmosphere: rockIceFoamMatrix.py --full, '4 columns'), so its 1 and 2 rank
 # runs part like two runs of an unstable flow: printed, not counted
 decomp columnsX 4 "2 1 1" "4 columns split in x" known
+
+# 3. The face rheology (local mu(I) at the faces), 1 against 2 ranks
+decomp faceZ 1 "1 1 2" "faceRheology, 1 column split in z" "" wellMixed
+decomp faceX 4 "2 1 1" "faceRheology, 4 columns split in x" known wellMixed
 
 finish
