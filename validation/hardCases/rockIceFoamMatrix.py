@@ -506,6 +506,26 @@ def cases(full):
     # the 5 d step layer under SIMPLEC (u_s within 6.5 % of ngfColumn's
     # instead of 0.065 against 0.044, nCorr 10 and 30 alike) but leaves it
     # 3.2 % off and drifting 2e-3: NGF stays on interFoam's coupling
+    # Measured (columnsGrowth.py, which writes every step): the x-range of
+    # U_z grows from round-off in the first cells above the surface (alpha
+    # 1e-10 .. 1e-6 there), by x14 per step at maxDeltaT 0.02 under SIMPLEC
+    # (t 0.1 .. 0.2 s), by x20 from the first step under interFoam's
+    # coupling. Not the NGF update: with G frozen after step 20 it grows
+    # alike (x14 per step), with the whole viscosity field frozen by x5 per
+    # step; the local rheology's viscosity frozen the same way grows too
+    # (x2.5 per step). With the viscosity frozen it is the splitting of the
+    # step: gone with nOuterCorrectors 5, nCorrectors 10 or maxDeltaT
+    # 0.002. With the NGF updated, nOuterCorrectors 5 or 10 still grow from
+    # about 2 s (U_z range 5e-2 m/s, the interface smeared over two cells,
+    # the surface 0.57 m/s against 0.42 on one column: fails the velocity
+    # bound). No change of cAlpha (0), MULESCorr, nAlphaCorr, the alpha
+    # scheme, the face viscosity (harmonic mixture viscosity), the air
+    # cells' granular viscosity, the transposed stress term, the NGF air
+    # floor eps or nCorr 10 removes it: open. Nor is it NGF's own: the
+    # local rheology on 4 columns ('step 0.3/0.95 local') grows too, with
+    # faceViscosity faceRheology or interpolate(nu1) linear (x2.7 per step
+    # from 0.03 s); with interpolate(nu1) harmonic it stays at round-off
+    # for 20 s.
     add("4 columns, step 0.3/0.95 16 deg", inCI=False, theta=16, nx=4, ci=("step", 0.3, 0.95))
     return out
 
