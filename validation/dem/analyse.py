@@ -534,12 +534,13 @@ def flowing_ranges(cases, runs):
     out.append("")
     for sp in ("rock", "ice"):
         rows = ranges.get(sp, [])
-        fl = [t for t, s, _ in rows if s == "flows"]
-        rest = [t for t, s, _ in rows if s == "at rest"]
+        # an angle run in legs (--from a case of the same angle) counts once
+        fl = sorted({t for t, s, _ in rows if s == "flows"})
+        rest = sorted({t for t, s, _ in rows if s == "at rest"})
         unsteady = [t for t, s, st in rows if s == "flows" and not st]
         chk = req[sp][0]
         done = any(abs(t - chk) < 1e-9 for t, _, _ in rows)
-        creep = [t for t, s, _ in rows if s == "creeps"]
+        creep = sorted({t for t, s, _ in rows if s == "creeps"})
         line = "- %s: flows at %s; at rest at %s" % (
             sp, (", ".join("%g" % t for t in fl) + " deg") if fl else "no angle run",
             (", ".join("%g" % t for t in rest) + " deg") if rest else "no angle run")
