@@ -655,7 +655,7 @@ def size_effect_section(cases, plt):
     se = size_effect(cases)
     if se is None:
         missing = [n for n in SIZE_PAIR if n not in {c["name"] for c in cases}]
-        out += ["Not run yet: %s not in `data/` (queued last in `queue/reference.txt`). When it lands this section "
+        out += ["Not run yet: %s not in `data/` (queued in `queue/reference.txt`; it resumes from its last finished chunk). When it lands this section "
                 "compares u(z)/sqrt(gH) at common z/H, bulk mu, I and phi of the two domains." % ", ".join(missing), ""]
         return out
     out += ["| case | Lx x Ly [d] | particles | H [m] | steady | u_s/sqrt(gH) | bulk mu | bulk I | bulk phi | "
