@@ -90,14 +90,20 @@ CHUTE_SWEEP = [10, 20, 40, 80, 160]     # --chute2D-sweep (slow: 160 cells)
 
 
 ALPHA_BOUNDS = (0.99, 1.001)    # a run is bounded when the layer's alpha.granular stays in this range
+STEADY_TOL = 0.1                # ... and steady when its granular-mean velocity changed by at most
+                                # this fraction over the last 20 % of the run
 
 
 def bounded(r):
     """The layer's alpha.granular stayed at 1 (within ALPHA_BOUNDS): an
     incompressible granular phase that neither drained nor over-packed. A
     run outside (alpha out of [0, 1]) is broken: reported, never the finest
-    reference, not in the cost exponent or the cheapest setting."""
-    return ALPHA_BOUNDS[0] <= r["alpha_min"] and r["alpha_max"] <= ALPHA_BOUNDS[1]
+    reference, not in the cost exponent or the cheapest setting. So is a
+    bounded run that is still not steady at its end (velocity change above
+    STEADY_TOL): its time step collapsed or its profile wanders, and its u(z)
+    is not the model's steady solution."""
+    steady = r["steady_change"] == r["steady_change"] and r["steady_change"] <= STEADY_TOL
+    return ALPHA_BOUNDS[0] <= r["alpha_min"] and r["alpha_max"] <= ALPHA_BOUNDS[1] and steady
 
 
 def study_chute2D(case, fits, cset, tmp, cells, ngf_rows, short_end=10.0, models=("NGF", "local")):
@@ -141,7 +147,7 @@ def study_chute2D(case, fits, cset, tmp, cells, ngf_rows, short_end=10.0, models
             print(f"    {row['model']:13s} {row['mesh']:13s} cells {n:4d}: T {row['T']:.4f} "
                   f"T_fine {row['T_fine']:.2e} wall {res['process_s']:.1f} s, "
                   f"alpha {row['alpha_min']:.3f}-{row['alpha_max']:.3f}"
-                  + ("" if row["bounded"] else " BROKEN (alpha out of bounds)"), flush=True)
+                  + ("" if row["bounded"] else " BROKEN (alpha out of bounds or not steady)"), flush=True)
         # rockIceFoam's own finest bounded 30 s run: the reference of the rest
         ok = [r for r in runs if r["mesh"] == "chute2D" and r["bounded"]]
         f2 = max(ok, key=lambda r: r["N"]) if ok else None
@@ -234,7 +240,7 @@ def plot(settings, dem_wall, path, group_label):
     if any("chute2D" in k[0] for k in settings):
         axs[0].plot([], [], "D", color="k", label="rockIceFoam chute2D, 30 s")
         axs[0].plot([], [], "v", color="k", label="rockIceFoam chute2D, 10 s")
-        axs[0].plot([], [], "x", color="k", label="rockIceFoam broken (alpha out of bounds)")
+        axs[0].plot([], [], "x", color="k", label="rockIceFoam broken (alpha out of bounds or not steady)")
     h, l = axs[0].get_legend_handles_labels()
     fig.legend(h, l, fontsize=7, loc="lower center", ncol=6, frameon=False)
     fig.suptitle(f"Accuracy against cost: ngfColumn N = 10 ... 1e4, rockIceFoam chute2D 10 ... "
@@ -453,7 +459,8 @@ def main():
         w("")
         w("T vs finest chute2D: against rockIceFoam's own bounded 30 s run with the most cells of the "
           "same case and model (`ref` column). A run is bounded when the layer's alpha.granular stays in "
-          f"[{ALPHA_BOUNDS[0]}, {ALPHA_BOUNDS[1]}]; one outside (alpha out of [0, 1]) is **broken**: "
+          f"[{ALPHA_BOUNDS[0]}, {ALPHA_BOUNDS[1]}] and its velocity change is at most {STEADY_TOL:g}; one "
+          "outside (alpha out of [0, 1], or still not steady at its end) is **broken**: "
           "reported as measured, never the reference, left out of the cost exponent and of the cheapest "
           "setting. The local models run with `faceViscosity faceRheology` and `consistent yes` (as the "
           "local tutorials); with interpolated face viscosity and interFoam's coupling they broke at 80-160 "
