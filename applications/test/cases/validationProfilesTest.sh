@@ -232,4 +232,20 @@ else
     fi
 fi
 
+# ---- a chute2D run is usable (bounded) only when alpha stayed at 1 AND it is steady at its end
+if "$py" - "$v/accuracyCost" >"$tmp/bounded.log" 2>&1 <<'PY'
+import sys
+sys.path.insert(0, sys.argv[1])
+from accuracyCost import bounded, STEADY_TOL
+ok = dict(alpha_min=1.0, alpha_max=1.0, steady_change=0.01)
+assert bounded(ok)
+assert not bounded(dict(ok, alpha_min=0.963)), "alpha below the bounds"
+assert not bounded(dict(ok, alpha_max=1.036)), "alpha above the bounds"
+assert not bounded(dict(ok, steady_change=2*STEADY_TOL)), "unsteady at its end"
+assert not bounded(dict(ok, steady_change=float("nan"))), "steadiness unknown"
+PY
+then pass "accuracyCost: a chute2D run out of alpha bounds or unsteady at its end is broken"
+else fail "accuracyCost bounded()"; cat "$tmp/bounded.log"
+fi
+
 finish
