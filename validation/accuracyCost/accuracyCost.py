@@ -102,7 +102,7 @@ def bounded(r):
     bounded run that is still not steady at its end (velocity change above
     STEADY_TOL): its time step collapsed or its profile wanders, and its u(z)
     is not the model's steady solution."""
-    steady = r["steady_change"] == r["steady_change"] and r["steady_change"] <= STEADY_TOL
+    steady = math.isfinite(r["steady_change"]) and r["steady_change"] <= STEADY_TOL
     return ALPHA_BOUNDS[0] <= r["alpha_min"] and r["alpha_max"] <= ALPHA_BOUNDS[1] and steady
 
 
@@ -112,10 +112,10 @@ def study_chute2D(case, fits, cset, tmp, cells, ngf_rows, short_end=10.0, models
     setting). Time = rockIceFoam's wall time. Two references for the
     discretisation error: ngfColumn's solution of the same model at the
     largest N (surface-graded; T_fine), and rockIceFoam's own finest bounded
-    run of this sweep (30 s; T_fine2D; a run whose alpha.granular left
-    ALPHA_BOUNDS is broken and never the reference). The local models run
-    with face rheology and the SIMPLEC coupling (demValidation.run_chute2D),
-    which keeps them bounded on fine meshes."""
+    run of this sweep (30 s; T_fine2D; a broken run, see bounded(), is never
+    the reference). The local models run with face rheology and the SIMPLEC
+    coupling (demValidation.run_chute2D), which keeps them bounded on fine
+    meshes."""
     laws, _ = dv.coefficient_set(case, cset, fits)
     rows = []
     for model in models:
@@ -212,7 +212,7 @@ def plot(settings, dem_wall, path, group_label):
             if not (e == e):
                 continue
             if not m.get("bounded", True):
-                # broken run (alpha out of bounds): shown, not on the front
+                # broken run (see bounded()): shown, not on the front
                 ax.plot(m[tkey], max(e, 1e-7), "x", color=COLORS[model], ms=6)
                 continue
             ax.plot(m[tkey], max(e, 1e-7), MARK[mesh], color=COLORS[model], mfc="none" if mesh == "uniform" else None,
@@ -369,7 +369,7 @@ def main():
         nn = sorted(nset)
         if len(nn) < 3:
             continue
-        # broken runs (alpha out of bounds) are left out: their time is not the
+        # broken runs (see bounded()) are left out: their time is not the
         # cost of a solution
         nn = [N for N in nn if any(r.get("bounded", True) for r in rows if r["model"] == model
                                    and r["mesh"] == mesh and r["N"] == N)]
