@@ -12,7 +12,8 @@ mu2bar of one species and of a mixture, above mu2bar (accelerating), the
 concentration edges C_i = 0, 0.001, 0.5, 0.999, 1, a sharp step and an
 inverted step (rock over ice), R = 0.5 and 2, layers of 5 and 10 small
 diameters, cells from d/10 to 5 d, time steps near and above the Courant
-limit, lambda from 0 to 2.
+limit, lambda from 0 to 2, layers of 4 columns, and a DEM mixture's C_i(z)
+with the contact laws fitted to our DEM on dz = d/8.
 
 A case starts from rest, or (start = steady) from the ngfColumn profile on
 the same dictionaries (u and G at the cell centres): the runs near mu2bar
@@ -38,6 +39,9 @@ Every case asserts:
     ngfColumn is below the case's tolerance (3 % on the tutorial mesh;
     looser on coarse meshes, near mu1bar and for NGF near mu2bar, each
     stated and explained where the case is made);
+  - several columns (x-uniform in exact arithmetic): the largest x-range
+    of u in a row of the granular bulk below 1e-4 u_s (NGF; the local law's
+    is reported: check());
   - accelerating (tan theta > mu2bar): reported as such, from the history of
     the granular-mean velocity: it grows monotonically over the second half
     of the run at a rate dU/dt within [g (sin - mu2bar cos), g (sin - mu1bar
@@ -85,7 +89,8 @@ def law_of(c):
     both layers (min mu1bar, min mu2bar)."""
     if c["mixture"] == "oneSpecies":
         return LAWS[c["species"]]
-    cis = c["ci"][1:] if c["ci"][0] == "step" else (c["ci"][1],)
+    cis = (c["ci"][1:] if c["ci"][0] == "step" else tuple(c["ci"][2]) if c["ci"][0] == "table"
+           else (c["ci"][1],))
     laws = [mixture_law(x, c["R"]) for x in cis]
     return min(l[0] for l in laws), min(l[1] for l in laws), None
 
@@ -124,6 +129,9 @@ def write_case(folder, c):
     foam_set(gp, "species/ice/d", f"{di:.12g}")
     foam_set(gp, "oneSpeciesCoeffs/species", c["species"])
     foam_set(gp, "nonLocalCoeffs/lambda", max(c["lambda"], 1e-12))
+    for pair, law in (c.get("muI") or {}).items():     # contact laws other than Table 1's
+        for key, v in zip(("mu1", "mu2", "I0"), law):
+            foam_set(gp, f"muI/{pair}/{key}", v)
     # bulk density of the granular phase: phi rho of the species (one
     # species); the tutorials' mixtures keep phi rho_rock
     if c["mixture"] == "oneSpecies":
@@ -146,6 +154,11 @@ def write_case(folder, c):
     if mix:
         if ci[0] == "uniform":
             fields += f" volScalarFieldValue Ci {ci[1]}"
+        elif ci[0] == "table":
+            # C_i(z/H) at points, linear between them (the cells: set_table_ci;
+            # ngfColumn: the same table)
+            np.savetxt(os.path.join(folder, "constant", "CiProfile"), np.c_[ci[1], ci[2]],
+                       fmt="%.10g", header="z/H C_i")
         else:
             fields += f" volScalarFieldValue Ci {ci[2]}"
             regions += f"""    boxToCell {{ box (-1 -1 -1) (10 1 {0.5*H:.12g});
@@ -157,6 +170,7 @@ def write_case(folder, c):
     # system/ngfColumnDict
     nd = os.path.join(folder, "system", "ngfColumnDict")
     conc = (f"type uniform; value {ci[1]};" if ci[0] == "uniform" or not mix
+            else 'type table; file "constant/CiProfile"; normalised true;' if ci[0] == "table"
             else f"type step; zStep {0.5*H:.12g}; below {ci[1]}; above {ci[2]};")
     if not mix:
         conc = "type uniform; value 0;"
@@ -194,6 +208,14 @@ def cell_z(c):
     dz = 1.2*c["H"]/c["nzTotal"]
     k = np.arange(c["nzTotal"]*c["nx"])//c["nx"]
     return (k + 0.5)*dz
+
+
+def set_table_ci(folder, c):
+    """C_i of a table case at the cell centres (linear in z/H, held at the
+    end values beyond the table, as ngfColumn's table)."""
+    z = cell_z(c)
+    ff.write_internal_field(os.path.join(folder, "0", "Ci"),
+                            np.interp(z/c["H"], c["ci"][1], c["ci"][2]))
 
 
 def set_steady_start(folder, c, prof):
@@ -254,6 +276,8 @@ def check(folder, c):
     """Run case c in folder; returns (passed, figure)."""
     if sh(folder, "blockMesh", log="log.blockMesh") or sh(folder, "setFields", log="log.setFields"):
         return False, "blockMesh/setFields failed"
+    if c["ci"][0] == "table" and c["mixture"] != "oneSpecies":
+        set_table_ci(folder, c)
     rcN, prof = ngf_profile(folder)
     accel = c["expect"] == "accelerating"
     if accel:
@@ -352,7 +376,22 @@ def check(folder, c):
     uExp = np.interp(z[lay], prof["z"], prof["u"])
     err = math.sqrt(np.sum((U[lay] - uExp)**2)/np.sum(uExp**2)) if np.any(uExp > 0) else 0.0
     ok = rate < steadyTol and err < c["tol"]
-    return ok, (f"L2(u - ngf) {100*err:.2f} % (< {100*c['tol']:.0f} %), "
+    xs = ""
+    if c["nx"] > 1:
+        # x-uniform in exact arithmetic: the largest x-range of u in a row of
+        # the granular bulk, over u_s. Asserted for NGF (below 1e-4); the
+        # local mu(I) law is linearly ill-posed as I -> 0 (Barker, Schaeffer,
+        # Bohorquez and Gray 2015, J. Fluid Mech. 779: short waves grow
+        # without bound in 2D), so its x-range at the yield surface is
+        # reported, not asserted
+        Ua = np.atleast_2d(field(folder, ts[-1], "U"))[:, 0].reshape(-1, c["nx"])
+        aa = field(folder, ts[-1], "alpha.granular").reshape(-1, c["nx"])
+        rows = np.all(aa >= 0.99, axis=1)
+        xr = float(np.max(np.ptp(Ua[rows], axis=1)))/uRef if uRef > 0 and rows.any() else 0.0
+        xTol = 1e-4 if c["lambda"] > 0 else math.inf
+        ok = ok and xr < xTol
+        xs = f", x-range/u_s {xr:.0e}" + (f" (< {xTol:.0e})" if xTol < math.inf else " (local: reported)")
+    return ok, (f"L2(u - ngf) {100*err:.2f} % (< {100*c['tol']:.0f} %){xs}, "
                 f"dUmean/Umean {'over the run' if k == 0 else 'last 20 %'} {rate:.0e}"
                 f" (< {steadyTol:.0e}), u_s {uRef:.3g} m/s, "
                 f"max|U|/u_s {uMax/uRef if uRef > 0 else 0:.3f}, {cons}")
@@ -474,12 +513,19 @@ def cases(full):
 
     # Time steps near and above the Courant limit (the x Courant number
     # of the 0.05 m column; the segregated tutorial's u_s 0.41 m/s)
-    # (maxCo 5: dt 0.6 s, the viscosity lagged by a step: a damped
-    # oscillation of 1e-2 of the mean velocity at 30 s, 4e-4 at 60 s)
-    for co, dtMax, label in ((0.9, 0.1, "maxCo 0.9"), (1.0, 0.2, "maxCo 1"),
-                             (2.0, 0.5, "maxCo 2 (above)"), (5.0, 1.0, "maxCo 5 (above)")):
+    # (maxCo 5: dt 0.6 s. The viscosity is updated once per step, so the
+    # layer fluidises from rest (G = 0, nuMax) step by step: from the
+    # hydrostatic initial p_rgh the mean velocity rises monotonically and is
+    # still changing by 1e-2 over the last 20 % at 60 s (100 steps). From
+    # p_rgh = 0, before, the spurious kick of the first projection sped
+    # that up (4e-4 at 60 s). Run to 120 s: the question here is whether
+    # a step above the Courant limit stays stable and reaches the steady
+    # state, not how fast.)
+    for co, dtMax, label, end in ((0.9, 0.1, "maxCo 0.9", 60), (1.0, 0.2, "maxCo 1", 60),
+                                  (2.0, 0.5, "maxCo 2 (above)", 60),
+                                  (5.0, 1.0, "maxCo 5 (above)", 120)):
         add(f"{label}, maxDeltaT {dtMax}, step 0.3/0.95 16 deg", theta=16,
-            ci=("step", 0.3, 0.95), maxCo=co, maxDeltaT=dtMax, endTime=60,
+            ci=("step", 0.3, 0.95), maxCo=co, maxDeltaT=dtMax, endTime=end,
             inCI=co in (1.0, 5.0))
     add("maxCo 1 near mu2bar (rock local, steady start)", theta=deg(math.atan(0.38 + 0.8*0.36)),
         mixture="oneSpecies", ci=("uniform", 0.0), start="steady", endTime=2,
@@ -492,41 +538,46 @@ def cases(full):
         add(f"lambda = {lam}, step 0.3/0.95 16 deg, {nz} cells", theta=16, nz=nz,
             ci=("step", 0.3, 0.95), inCI=lam != 1.0, **{"lambda": lam})
 
-    # Several columns: x-uniform in exact arithmetic, but it is not: a
-    # known open problem (the layer dilates, 5.6 % of the granular volume
-    # leaves through the atmosphere by 20 s; with the SIMPLEC coupling, not
-    # used for NGF, 2.2e-6, alpha in [0, 1]: an x-varying jet in the
-    # interface cells lofts granular volume to the top; full run of this
-    # issue: alpha.granular down to -2.0e-6, the first check that fails);
-    # full only.
-    # Measured (this issue, the NGF fluidity solved to convergence each
-    # step, nonLocalCoeffs nCorr 10): consistent yes, nCorr 1: volume
-    # 2.2e-6, ice 3.3e-6 (> 1e-6); nCorr 10: alpha.granular -7.2e-5 ..
-    # 1 + 1.6e-5. The converged update does fix the other fixed point of
-    # the 5 d step layer under SIMPLEC (u_s within 6.5 % of ngfColumn's
-    # instead of 0.065 against 0.044, nCorr 10 and 30 alike) but leaves it
-    # 3.2 % off and drifting 2e-3: NGF stays on interFoam's coupling
-    # Measured (columnsGrowth.py, which writes every step): the x-range of
-    # U_z grows from round-off in the first cells above the surface (alpha
-    # 1e-10 .. 1e-6 there), by x14 per step at maxDeltaT 0.02 under SIMPLEC
-    # (t 0.1 .. 0.2 s), by x20 from the first step under interFoam's
-    # coupling. Not the NGF update: with G frozen after step 20 it grows
-    # alike (x14 per step), with the whole viscosity field frozen by x5 per
-    # step; the local rheology's viscosity frozen the same way grows too
-    # (x2.5 per step). With the viscosity frozen it is the splitting of the
-    # step: gone with nOuterCorrectors 5, nCorrectors 10 or maxDeltaT
-    # 0.002. With the NGF updated, nOuterCorrectors 5 or 10 still grow from
-    # about 2 s (U_z range 5e-2 m/s, the interface smeared over two cells,
-    # the surface 0.57 m/s against 0.42 on one column: fails the velocity
-    # bound). No change of cAlpha (0), MULESCorr, nAlphaCorr, the alpha
-    # scheme, the face viscosity (harmonic mixture viscosity), the air
-    # cells' granular viscosity, the transposed stress term, the NGF air
-    # floor eps or nCorr 10 removes it: open. Nor is it NGF's own: the
-    # local rheology on 4 columns ('step 0.3/0.95 local') grows too, with
-    # faceViscosity faceRheology or interpolate(nu1) linear (x2.7 per step
-    # from 0.03 s); with interpolate(nu1) harmonic it stays at round-off
-    # for 20 s.
-    add("4 columns, step 0.3/0.95 16 deg", inCI=False, theta=16, nx=4, ci=("step", 0.3, 0.95))
+    # Several columns: x-uniform in exact arithmetic. With interFoam's 3
+    # pressure correctors it was not: the x-range of U_z grew from round-off
+    # by x20 per step from the first step (x14 under SIMPLEC; columnsGrowth.py
+    # writes every step), alpha.granular reached -2.0e-6 .. 1 + 4.6e-5 and
+    # the granular volume changed by up to 5.6 % (lofted through the
+    # interface cells). Not the NGF update: with G, or the whole viscosity
+    # field, frozen it grew alike, and the local rheology grows too. It is
+    # the splitting of the step in a layer at the capped viscosity nuMax (at
+    # rest G = 0): the viscous part of the momentum rows is up to 1e8 times
+    # the inertial part, a pressure corrector then hardly contracts the
+    # splitting error, and what is left of it couples the columns. More
+    # correctors remove it, fewer make it worse: nCorrectors 1 blows up
+    # (|U| 1e5 m/s in 20 steps), 2 and 3 grow, 4 and 5 leave alpha out of
+    # [0, 1] (-2.8e-4, -9.0e-5), 6 leaves a volume change of 1.3e-6, 8 and
+    # 10 pass (x-range of u in the granular rows 4e-7 u_s, volume 2e-12).
+    # The chute2D tutorials (the templates of this matrix) use 10; the
+    # steady states do not change (one column: the same u to the printed
+    # digits). Tried before and without effect: cAlpha 0, MULESCorr,
+    # nAlphaCorr, upwind alpha, a harmonic mixture viscosity, no transposed
+    # stress, the NGF air floor, nonLocalCoeffs nCorr 10, nOuterCorrectors 5
+    # (the NGF update lagging the splitting then). The local rheology on 4
+    # columns passes with 10 correctors but keeps an x-range of 3e-3 u_s at
+    # its yield surface, where mu(I) is ill-posed (see check()).
+    add("4 columns, step 0.3/0.95 16 deg", theta=16, nx=4, ci=("step", 0.3, 0.95))
+    add("4 columns, step 0.3/0.95 local 16 deg", inCI=False, theta=16, nx=4,
+        ci=("step", 0.3, 0.95), **{"lambda": 0})
+
+    # NGF at dz = d/8 with the laws fitted to our DEM (validation/profiles
+    # own fits, 5 rock and 4 ice chutes; rock-ice = ice-ice, contact
+    # friction 0.01) and the DEM's C_i(z) of mix_R1_C0.5_t20 (rock-rich
+    # base, pure ice on top). From p_rgh = 0 the first projection kicked the
+    # layer (at nuMax) and the interface cells amplified it: U_z 5e-2 m/s in
+    # 4 steps, p off hydrostatic by 1e5 Pa, G 1e7 1/s in a plug that slid at
+    # 10 m/s (bound 2.3). Passes with the hydrostatic initial p_rgh
+    # (rockIceFoam's hydrostaticInitialisation.H, on in the tutorials)
+    add("dz = d/8, R 1 DEM C_i(z) 20 deg, DEM-fitted laws", theta=20, R=1, nz=160,
+        ci=("table", (0.064, 0.163, 0.262, 0.362, 0.461, 0.561, 0.66, 0.76, 0.859, 0.959),
+            (0.227, 0.18, 0.176, 0.199, 0.232, 0.399, 0.821, 0.994, 1.0, 1.0)),
+        muI={"rockRock": (0.3632, 0.8444, 0.6444), "iceIce": (0.1572, 0.4512, 0.2290),
+             "rockIce": (0.1572, 0.4512, 0.2290)})
     return out
 
 

@@ -39,13 +39,4 @@ while (pimple.correctNonOrthogonal())
 
 p == p_rgh + rho*gh;
 
-if (p_rgh.needReference())
-{
-    p += dimensionedScalar
-    (
-        "p",
-        p.dimensions(),
-        pRefValue - getRefCellValue(p, pRefCell)
-    );
-    p_rgh = p - rho*gh;
-}
+#include "pRefCorrect.H"

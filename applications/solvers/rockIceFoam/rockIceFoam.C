@@ -53,7 +53,7 @@ Description
 
     Reused from the v1912 source through include paths: VoF (alphaEqn.H,
     alphaCourantNo.H, setDeltaT.H, setRDeltaT.H, createAlphaFluxes.H) and
-    interFoam (alphaSuSp.H, rhofs.H). Own: createFields.H,
+    interFoam (alphaSuSp.H, rhofs.H). Own: createFields.H, hydrostaticInitialisation.H, pRefCorrect.H,
     alphaEqnSubCycle.H, CiEqn.H, UEqn.H, pEqn.H, periodicGravity.H,
     granularTwoPhaseMixture.H.
 
@@ -98,6 +98,7 @@ int main(int argc, char *argv[])
     #include "createTimeControls.H"
     #include "createFields.H"
     #include "createAlphaFluxes.H"
+    #include "hydrostaticInitialisation.H"
 
     if (!LTS)
     {

@@ -31,13 +31,11 @@
 #     P and C_i are interpolated, so on a processor face every one of these
 #     comes from the neighbour processor's cells (items 1-2 cover only the
 #     interpolated face viscosity of the NGF tutorial). Only the z split
-#     is counted: a 4-column layer with the face rheology is not
-#     x-uniform in serial either (measured on the matrix's local C_i step
-#     case, which is wellMixed edited: the x-range of U_z grows from
-#     round-off by about x2.7 per step from 0.03 s and alpha.granular
-#     varies by 0.8 across x by 3 s; validation/hardCases/columnsGrowth.py
-#     --case "step 0.3/0.95 local"), the open problem of the NGF 4 columns
-#     (issue 5), so its x split is printed, not counted.
+#     is counted: a 4-column layer with the local law is not x-uniform in
+#     serial either (the matrix's '4 columns, step 0.3/0.95 local': an
+#     x-range of 3e-3 u_s at the yield surface, where the local mu(I) is
+#     ill-posed; rockIceFoamMatrix.py check()), so its x split is printed,
+#     not counted.
 # The run is 2 s of the start-up (u grows from rest, the strongest
 # transient). The machine is shared: one case at a time.
 . "$ROCKICE_PROJECT/applications/test/cases/testFunctions.sh"
@@ -151,10 +149,14 @@ decomp() {  # folder nx n label [known] [tutorial]
     fi
 }
 decomp columnZ 1 "1 1 2" "1 column split in z"
-# Known open problem (issue 5 report): the 4-column case is not x-uniform
-# even in serial (the layer dilates, granular volume leaves through the
-# atmosphere: rockIceFoamMatrix.py --full, '4 columns'), so its 1 and 2 rank
-# runs part like two runs of an unstable flow: printed, not counted
+# Printed, not counted: with the tutorials' 10 pressure correctors the
+# 4-column layer no longer loses granular volume (rockIceFoamMatrix.py,
+# '4 columns': x-range of u 4e-7 u_s at 20 s), but the x-range still grows
+# during the start-up (about x1.1 per step from 0.5 s, 4e-3 u_s in the
+# surface row at 2 s) before it decays (4e-7 by 4.5 s), and the serial and
+# parallel runs leave that transient differently: at 2 s granular U
+# differs by 8e-3 of max |U|, at 6 s by 8.7e-4 and alpha by 1.7e-3 (the
+# interface cells), far above the round-off of the z split
 decomp columnsX 4 "2 1 1" "4 columns split in x" known
 
 # 3. The face rheology (local mu(I) at the faces), 1 against 2 ranks
