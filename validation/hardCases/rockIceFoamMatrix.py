@@ -24,7 +24,8 @@ kept; the full matrix also runs them from rest.
 Every case asserts:
   - rockIceFoam exits 0 (an accelerating case too: nothing crashes or hangs);
   - no NaN or Inf in any written field (every time folder);
-  - alpha.granular in [0, 1] (to 1e-6) and C_i in [0, 1];
+  - alpha.granular in [0, 1] (to 1e-6) after every time step (a
+    fieldMinMax function object) and C_i in [0, 1] at the written times;
   - G >= 0 in every written G;
   - bounded velocity: max |U| of the granular bulk (alpha >= 0.99) over
     every written time <= 1.2 u_ngf(H) (steady; 1.5 just above mu1bar),
@@ -186,7 +187,40 @@ def write_case(folder, c):
         foam_set(cd, k, f"{v:.12g}")
     text = open(cd).read()   # the column sample line: first column, up to the top
     text = text.replace("(0.025 0.005 0.12)", f"(0.025 0.005 {top:.12g})")
+    # the bounds of alpha.granular after every time step (alpha_bounds),
+    # not only at the written times
+    text = re.sub(r"^functions\s*\{", "functions\n{\n" + ALPHA_BOUNDS_FO, text, count=1, flags=re.M)
     open(cd, "w").write(text)
+
+
+ALPHA_BOUNDS_FO = """    alphaBounds
+    {
+        type            fieldMinMax;
+        libs            ("libfieldFunctionObjects.so");
+        fields          (alpha.granular);
+        writeControl    timeStep;
+        writeInterval   1;
+        log             false;
+    }
+"""
+
+
+def alpha_bounds(folder):
+    """(min, max, number of steps) of alpha.granular over every time step,
+    from the alphaBounds function object (fieldMinMax); None if absent."""
+    root = os.path.join(folder, "postProcessing", "alphaBounds")
+    lo, hi, n = math.inf, -math.inf, 0
+    if not os.path.isdir(root):
+        return None
+    for t in os.listdir(root):
+        for name in os.listdir(os.path.join(root, t)):
+            for line in open(os.path.join(root, t, name)):
+                if line.startswith("#") or not line.strip():
+                    continue
+                # Time field min (location) [proc] max (location) [proc]
+                p = re.sub(r"\([^)]*\)", " ", line).split()
+                lo, hi, n = min(lo, float(p[2])), max(hi, float(p[3] if len(p) == 4 else p[4])), n + 1
+    return (lo, hi, n) if n else None
 
 
 def sh(folder, *cmd, log):
@@ -335,11 +369,18 @@ def check(folder, c):
                 return False, f"C_i outside [0, 1] at {t}: {ci.min():.3g} .. {ci.max():.3g}"
     if aLo < -1e-6 or aHi > 1 + 1e-6:
         return False, f"alpha.granular outside [0, 1] (1e-6): {aLo:.3g} .. {aHi:.8g}"
+    steps = alpha_bounds(folder)
+    if steps is None:
+        return False, "no alphaBounds output (postProcessing/alphaBounds)"
+    if steps[0] < -1e-6 or steps[1] > 1 + 1e-6:
+        return False, (f"alpha.granular outside [0, 1] (1e-6) between the written times: "
+                       f"{steps[0]:.3g} .. {steps[1]:.8g} over {steps[2]} steps")
     if gMin < 0:
         return False, f"min G = {gMin:.3e} < 0"
     if dVol > 1e-6 or dIce > 1e-6:
         return False, f"volume change granular {dVol:.1e}, ice {dIce:.1e} > 1e-6"
-    cons = f"dV {dVol:.0e}" + (f" dVi {dIce:.0e}" if mix else "")
+    cons = (f"dV {dVol:.0e}" + (f" dVi {dIce:.0e}" if mix else "")
+            + f", alpha over {steps[2]} steps {steps[0]:.0e} .. 1{steps[1] - 1:+.0e}")
     th = math.radians(c["theta"])
     tH, uH = history(folder)
     bound = uInit + G0*math.sin(th)*c["endTime"]
