@@ -601,15 +601,16 @@ def cases(full):
     # stress, the NGF air floor, nonLocalCoeffs nCorr 10, nOuterCorrectors 5
     # (the NGF update lagging the splitting then).
     # The local rheology on 4 columns (face rheology, SIMPLEC, as the
-    # wellMixed tutorial) is open: with 3 correctors the granular volume
-    # changes by 1.0e-6; with 10 it is conserved to 1e-7 and steady (L2
-    # 1.90 %) but keeps an x-range of 3e-3 u_s at its yield surface, where
-    # mu(I) is ill-posed (see check()), and alpha.granular leaves [0, 1]
-    # between the written times (-7.7e-5 .. 1 + 2.1e-5); with 20, -2.1e-4.
-    # With the cell viscosities interpolated harmonically instead of the
-    # face rheology it stays x-uniform (1e-6 u_s) and bounded (-1e-7 ..
-    # 1 + 6e-7) but is 3.77 % from ngfColumn (> 3 %: the harmonic face
-    # viscosity's error at a yield surface, 3.7 % on one column).
+    # wellMixed tutorial): with 3 correctors the granular volume changes by
+    # 1.0e-6; with 10 it is conserved to 1e-7 and steady (L2 1.90 %) but
+    # keeps an x-range of 3e-3 u_s at its yield surface, where mu(I) is
+    # ill-posed (see check()), and with the MULES limiter's default 3
+    # iterations alpha.granular left [0, 1] between the written times
+    # (-7.7e-5 .. 1 + 2.1e-5; 20 correctors: -2.1e-4): the limiter had not
+    # converged on the x-varying interface fluxes. With nLimiterIter 10
+    # (the tutorials) -1e-10 .. 1. (Harmonically interpolated cell
+    # viscosities instead of the face rheology: x-uniform, 1e-6 u_s, but
+    # 3.77 % from ngfColumn, the yield-surface error of that face viscosity.)
     add("4 columns, step 0.3/0.95 16 deg", theta=16, nx=4, ci=("step", 0.3, 0.95))
     add("4 columns, step 0.3/0.95 local 16 deg", inCI=False, theta=16, nx=4,
         ci=("step", 0.3, 0.95), **{"lambda": 0})
