@@ -558,6 +558,63 @@ def flowing_ranges(cases, runs):
             line += "; the %g deg check is not in yet" % chk
         out.append(line + ".")
     out.append("")
+    out += creep_chains(cases)
+    return out
+
+
+def creep_chains(cases, nbin=6):
+    """Single-phase layers that neither flow nor rest, followed through their
+    legs (a leg restarts from the previous one's restart file, --from): the
+    mean down-slope speed of each leg and of each sixth of the chain, and the
+    least-squares trend of the speed over the whole chain. A layer coming to
+    rest shows a falling trend; a steady creep a flat one."""
+    byname = {c["name"]: c for c in cases}
+    ends = [c for c in cases if c["params.Ci"] in (0.0, 1.0) and c.get("_u_s", 1.0) <= 0.05
+            and not any(d.get("started_from.case") == c["name"] for d in cases)]
+    rows = []
+    for c in sorted(ends, key=lambda c: (c["params.Ci"], c["params.theta"])):
+        chain = [c]
+        while chain[0].get("started_from.case") in byname:
+            chain.insert(0, byname[chain[0]["started_from.case"]])
+        H = c["params.Hd"] * c["params.dS"]
+        tu, uu = math.sqrt(H / G), math.sqrt(G * H)
+        t, u, legs, T = [], [], [], 0.0
+        for leg in chain:
+            ts = leg["ts"]
+            t.append((ts["t"] + T) / tu)
+            u.append(ts["u"] / uu)
+            legs.append("%s %.4f" % (leg["name"], np.mean(ts["u"]) / uu))
+            T += float(ts["t"][-1])
+        t, u = np.concatenate(t), np.concatenate(u)
+        if u.size < 2 * nbin or not np.all(np.isfinite(u)):
+            continue
+        um = float(np.mean(u))
+        if um < 0.01:
+            continue     # at rest (listed above)
+        # the trend from the means of the sixths: samples 0.1 sqrt(H/g) apart
+        # are correlated (the creep is intermittent), the sixths much less so,
+        # so their scatter gives the slope's standard error
+        bins = [float(np.mean(b)) for b in np.array_split(u, nbin)]
+        tb = [float(np.mean(b)) for b in np.array_split(t, nbin)]
+        (slope, icpt), cov = np.polyfit(tb, bins, 1, cov=True)
+        se = math.sqrt(cov[0][0])
+        # time to the at-rest speed (0.01 sqrt(gH)) if the trend went on
+        reach = (0.01 - icpt) / slope if slope + 2 * se < 0 else NAN
+        rows.append((c, chain, t[-1], um, slope, se, bins, legs, reach))
+    if not rows:
+        return []
+    out = ["Layers that creep, over all their legs (speeds in sqrt(gH), times in sqrt(H/g); trend: least-squares "
+           "fit to the means of the six equal sixths of the chain, per 100 sqrt(H/g), relative to the chain's mean, "
+           "with its standard error; at rest when extrapolated: when the trend line reaches 0.01 sqrt(gH)):", "",
+           "| theta | species | legs (mean speed of each) | t total | mean speed | mean of each sixth | "
+           "trend per 100 | at rest when extrapolated |", "|---|---|---|---|---|---|---|---|"]
+    for c, chain, T, um, slope, se, bins, legs, reach in rows:
+        out.append("| %g | %s | %s | %.0f | %.4f | %s | %+.1f +- %.1f %% | %s |" % (
+            c["params.theta"], "rock" if c["params.Ci"] == 0 else "ice", "; ".join(legs), T, um,
+            " ".join("%.4f" % b for b in bins), 100 * 100 * slope / um, 100 * 100 * se / um,
+            ("t = %.0f" % reach) if np.isfinite(reach) else
+            ("no falling trend" if slope >= 0 else "trend within 2 standard errors of 0")))
+    out.append("")
     return out
 
 
