@@ -29,6 +29,7 @@ import glob
 import json
 import math
 import os
+import re
 
 import h5py
 import numpy as np
@@ -618,6 +619,91 @@ def creep_chains(cases, nbin=6):
     return out
 
 
+def shear_key(c):
+    """(C_i, None) for a mixture of the shear set, (C_i, contact friction) for
+    a single-phase run (C_i 0 or 1): the grouping of tables and plots."""
+    Ci = c["params.Ci"]
+    if Ci in (0.0, 1.0):
+        return (Ci, round(c["params.mu_rr"] if Ci == 0 else c["params.mu_ii"], 3))
+    return (Ci, None)
+
+
+def shear_offset_pivot(shear, res):
+    """DEM - Eq. 2 (Table 1 rows, Eqs. 3-5) of the mixtures by nominal C_i and
+    shear rate: does the model's error depend on the rate (I) or on C_i?"""
+    tab = {}
+    for c, r in zip(shear, res):
+        if shear_key(c)[1] is None and r["n_bulk"] and c.get("params.rhoI", 2500) == 2500:
+            tab[(c["params.Ci"], c["params.gd"])] = (r["mu"] - r["mu_eq2"], r["I"])
+    if not tab:
+        return []
+    Cis = sorted({k[0] for k in tab})
+    gds = sorted({k[1] for k in tab})
+    out = ["Mixtures (rho_i 2500): mu DEM - Eq. 2 (Table 1 shear rows, Eqs. 3-5) by ice fraction and shear rate "
+           "(in brackets the bulk I):", "",
+           "| C_i | " + " | ".join("gd %g" % g for g in gds) + " |", "|---|" + "---|" * len(gds)]
+    for Ci in Cis:
+        out.append("| %g | " % Ci + " | ".join(
+            ("%+.4f (%.3f)" % tab[(Ci, g)]) if (Ci, g) in tab else "-" for g in gds) + " |")
+    out.append("")
+    return out
+
+
+def shear_single_phase(shear, res):
+    """Single-phase planar-shear runs against Table 1's planar-shear rows at
+    their measured I, and the mixtures at the same shear rate against the
+    contact-weighted sum of the single-phase frictions (Eq. 2 at fixed I: the
+    weights of Eqs. 3-5 applied to the measured single-phase mu; exact for
+    Eq. 2 when the measured laws differ from Table 1 by the same offset in
+    mu1 and mu2, an approximation otherwise)."""
+    single = {}
+    for c, r in zip(shear, res):
+        k = shear_key(c)
+        if k[1] is not None and r["n_bulk"]:
+            single[(k[1], c["params.gd"])] = (c, r)
+    out = ["Single-phase runs (one contact friction throughout, the mixture's cell, P and densities) against Table 1's "
+           "planar-shear row of that friction at the run's bulk I:", ""]
+    if not single:
+        qs = [n for n in queued(lambda a: "shear" in a and re.search(r"--Ci (0|1)(\.0*)?(\s|$)", " ".join(a)))
+              if not any(n == c["name"] for c in shear)]
+        return out + ["None in yet%s." % ((" (queued: %s)" % ", ".join(qs)) if qs else ""), ""]
+    out += ["| case | contact friction | gd [1/s] | I | mu DEM (std) | Table 1 shear mu(I) | DEM - Table 1 |",
+            "|---|---|---|---|---|---|---|"]
+    for (mc, gd), (c, r) in sorted(single.items()):
+        out.append("| %s | %g | %g | %.4f | %.4f (%.4f) | %.4f | %+.4f |" % (
+            c["name"], mc, gd, r["I"], r["mu"], r["mu_std"], r["mu_eq2"], r["mu"] - r["mu_eq2"]))
+    out.append("")
+    rows = []
+    for c, r in zip(shear, res):
+        if shear_key(c)[1] is not None or not r["n_bulk"]:
+            continue
+        gd = c["params.gd"]
+        fr = {"rr": round(c["params.mu_rr"], 3), "ii": round(c["params.mu_ii"], 3), "ri": round(c["params.mu_ri"], 3)}
+        if not all((fr[k], gd) in single for k in fr):
+            continue
+        # the same densities only (the *_rhoI1000 runs shear at another I)
+        if any(single[(fr[k], gd)][0].get("params.rhoI") != c.get("params.rhoI") for k in fr):
+            continue
+        ph = {k: single[(fr[k], gd)][1] for k in fr}
+        # Eq. 2 at the mixture's I with each phase's offset from its Table 1 row
+        off = sum(r["p_" + k] * (ph[k]["mu"] - ph[k]["mu_eq2"]) for k in fr)
+        direct = sum(r["p_" + k] * ph[k]["mu"] for k in fr)
+        rows.append((c["name"], r["Ci"], r["I"], max(abs(ph[k]["I"] - r["I"]) for k in fr), r["mu"], r["mu_eq2"],
+                     r["mu_eq2"] + off, direct))
+    if rows:
+        out += ["Mixtures at the shear rate of the single-phase runs: Eq. 2 with Table 1's rows, Eq. 2 with each "
+                "row moved by its phase's measured offset (weights Eqs. 3-5 at the bulk C_i), and the plain "
+                "weighted sum p_rr mu_rr + p_ii mu_ii + p_ri mu_ri of the measured single-phase mu (their I differs "
+                "from the mixture's by the column 'max |dI|'):", "",
+                "| case | C_i bulk | I | max \|dI\| | mu DEM | Eq. 2 (Table 1) | DEM - it | Eq. 2 (offset laws) | "
+                "DEM - it | sum p_k mu_k (DEM) | DEM - it |", "|" + "---|" * 11]
+        for n, Ci, I, dI, mu, e2, e2o, dsum in rows:
+            out.append("| %s | %.3f | %.4f | %.4f | %.4f | %.4f | %+.4f | %.4f | %+.4f | %.4f | %+.4f |" % (
+                n, Ci, I, dI, mu, e2, mu - e2, e2o, mu - e2o, dsum, mu - dsum))
+        out.append("")
+    return out
+
+
 def planar_shear(shear, plt):
     """Planar-shear section (Section 3.2, Fig. 5b)."""
     qs = queued(lambda a: "shear" in a)
@@ -665,13 +751,15 @@ def planar_shear(shear, plt):
                 r["name"], r["Ci"], r["f_rr"], r["p_rr"], r["f_ii"], r["p_ii"], r["f_ri"], r["p_ri"],
                 r["f_rr"] + r["f_ii"] + r["f_ri"]))
     out.append("")
+    out += shear_offset_pivot(shear, res)
+    out += shear_single_phase(shear, res)
     # plots: mu(I) with the Eq. 2 curves (Fig. 5b), u(z), contact fractions
     fig, axs = plt.subplots(1, 3, figsize=(13, 4))
     Ig = np.logspace(-3, 0, 100)
     cols = {}
     for c, r in zip(shear, res):
         b = shear_bulk(c)
-        key = c["params.Ci"]
+        key = shear_key(c)
         col = cols.setdefault(key, "C%d" % len(cols))
         axs[0].plot(c["p"]["I"][b], c["p"]["mu"][b], "o", ms=4, color=col,
                     label="%s" % c["name"])
@@ -685,7 +773,9 @@ def planar_shear(shear, plt):
                 axs[2].plot(r["Ci"], r["f_" + k], mk, color=col)
     laws = shear_laws(shear[0])
     for key, col in cols.items():
-        Cm = np.mean([r["Ci"] for c, r in zip(shear, res) if c["params.Ci"] == key and r["n_bulk"]] or [key])
+        if key[1] is not None:
+            continue     # a single-phase run: its Table 1 row is drawn below
+        Cm = np.mean([r["Ci"] for c, r in zip(shear, res) if shear_key(c) == key and r["n_bulk"]] or [key[0]])
         if laws:
             q = contact_probs(np.array([Cm]), 1.0, 0.005)
             axs[0].plot(Ig, muI(Ig, *mixture_coeffs(q[0][0], q[1][0], q[2][0], laws)), "--", color=col,
