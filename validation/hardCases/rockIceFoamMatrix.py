@@ -85,15 +85,36 @@ def diameters(R):
     return (R*D_SMALL, D_SMALL) if R >= 1 else (D_SMALL, D_SMALL/R)
 
 
+def case_laws(c):
+    """The contact laws a case runs with: Table 1 (ngfColumnMatrix.LAWS; the
+    rock-ice contact takes the ice law, friction 0.01) unless its muI entry
+    sets a pair (written into granularProperties muI by write_case)."""
+    laws = {"rockRock": LAWS["rock"], "iceIce": LAWS["ice"], "rockIce": LAWS["ice"]}
+    laws.update({k: tuple(v) for k, v in (c.get("muI") or {}).items()})
+    return laws
+
+
 def law_of(c):
     """(mu1bar, mu2bar, I0bar) of a uniform case; for a step the range over
-    both layers (min mu1bar, min mu2bar)."""
+    both layers (min mu1bar, min mu2bar). Eqs. 2-5 with the case's own laws."""
+    laws = case_laws(c)
     if c["mixture"] == "oneSpecies":
-        return LAWS[c["species"]]
+        return laws["rockRock" if c["species"] == "rock" else "iceIce"]
     cis = (c["ci"][1:] if c["ci"][0] == "step" else tuple(c["ci"][2]) if c["ci"][0] == "table"
            else (c["ci"][1],))
-    laws = [mixture_law(x, c["R"]) for x in cis]
-    return min(l[0] for l in laws), min(l[1] for l in laws), None
+    if laws == case_laws({}):
+        mix = [mixture_law(x, c["R"]) for x in cis]
+    else:
+        mix = []
+        for x in cis:
+            # Eqs. 3-5 (as ngfColumnMatrix.mixture_law) with the case's laws
+            dr, di = diameters(c["R"])
+            wr, wi = (1 - x)/dr**2, x/di**2
+            pi = wi/(wr + wi)
+            pii, prr = pi*pi, (1 - pi)**2
+            w = {"iceIce": pii, "rockRock": prr, "rockIce": 1 - pii - prr}
+            mix.append(tuple(sum(w[k]*laws[k][j] for k in w) for j in range(3)))
+    return min(l[0] for l in mix), min(l[1] for l in mix), None
 
 
 def base_tutorial(c):
