@@ -433,7 +433,7 @@ def main():
     out.append("")
 
     # ---- flowing ranges
-    out += flowing_ranges(cases, runs)
+    out += flowing_ranges(cases, runs, plt)
 
     # ---- contact fractions and segregation of the mixtures
     mix = [c for c in cases if 0 < c["params.Ci"] < 1]
@@ -497,7 +497,7 @@ def main():
     print("\n".join(out))
 
 
-def flowing_ranges(cases, runs):
+def flowing_ranges(cases, runs, plt=None):
     """Flowing-range section: every single-phase angle, flowing or at rest,
     the issue's two at-rest requirements, and each species' range."""
     # issue 4: rock must not flow at 19 deg, ice not at 7 deg (the paper's
@@ -559,11 +559,11 @@ def flowing_ranges(cases, runs):
             line += "; the %g deg check is not in yet" % chk
         out.append(line + ".")
     out.append("")
-    out += creep_chains(cases)
+    out += creep_chains(cases, plt=plt)
     return out
 
 
-def creep_chains(cases, nbin=6):
+def creep_chains(cases, nbin=6, plt=None):
     """Single-phase layers that neither flow nor rest, followed through their
     legs (a leg restarts from the previous one's restart file, --from): the
     mean down-slope speed of each leg and of each sixth of the chain, and the
@@ -601,7 +601,7 @@ def creep_chains(cases, nbin=6):
         se = math.sqrt(cov[0][0])
         # time to the at-rest speed (0.01 sqrt(gH)) if the trend went on
         reach = (0.01 - icpt) / slope if slope + 2 * se < 0 else NAN
-        rows.append((c, chain, t[-1], um, slope, se, bins, legs, reach))
+        rows.append((c, chain, t[-1], um, slope, se, bins, legs, reach, t, u, tb, icpt))
     if not rows:
         return []
     out = ["Layers that creep, over all their legs (speeds in sqrt(gH), times in sqrt(H/g); trend: least-squares "
@@ -609,13 +609,29 @@ def creep_chains(cases, nbin=6):
            "with its standard error; at rest when extrapolated: when the trend line reaches 0.01 sqrt(gH)):", "",
            "| theta | species | legs (mean speed of each) | t total | mean speed | mean of each sixth | "
            "trend per 100 | at rest when extrapolated |", "|---|---|---|---|---|---|---|---|"]
-    for c, chain, T, um, slope, se, bins, legs, reach in rows:
+    for c, chain, T, um, slope, se, bins, legs, reach, *_ in rows:
         out.append("| %g | %s | %s | %.0f | %.4f | %s | %+.1f +- %.1f %% | %s |" % (
             c["params.theta"], "rock" if c["params.Ci"] == 0 else "ice", "; ".join(legs), T, um,
             " ".join("%.4f" % b for b in bins), 100 * 100 * slope / um, 100 * 100 * se / um,
             ("t = %.0f" % reach) if np.isfinite(reach) else
             ("no falling trend" if slope >= 0 else "trend within 2 standard errors of 0")))
     out.append("")
+    if plt is not None:
+        fig, ax = plt.subplots(figsize=(7, 3.5))
+        for k, (c, chain, T, um, slope, se, bins, legs, reach, t, u, tb, icpt) in enumerate(rows):
+            col = "C%d" % k
+            lab = "%s %g deg" % ("rock" if c["params.Ci"] == 0 else "ice", c["params.theta"])
+            ax.plot(t, u, "-", color=col, lw=0.5, alpha=0.5, label=lab + " (samples)")
+            ax.plot(tb, bins, "o", color=col, label=lab + " (sixths)")
+            ax.plot(t, icpt + slope * t, "--", color=col, lw=1, label=lab + " (trend)")
+            Tl = 0.0
+            for leg in chain[:-1]:
+                Tl += float(leg["ts"]["t"][-1]) / math.sqrt(c["params.Hd"] * c["params.dS"] / G)
+                ax.axvline(Tl, color=col, lw=0.5, ls=":")
+        ax.axhline(0.01, color="k", lw=0.8, ls=":", label="at rest below")
+        labels(ax, "t / sqrt(H/g) (dotted verticals: a new leg)", "mean down-slope speed / sqrt(gH)", 6)
+        save_plot(fig, "creep")
+        out += ["Plot: `plots/creep.png` (the creeping layers' mean speed against time over all legs).", ""]
     return out
 
 
