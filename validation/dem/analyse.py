@@ -227,6 +227,12 @@ def shear_analysis(c, excl_d=SHEAR_WALL_EXCL_D):
     r["P"] = float(np.mean(p["P"][b]))
     r["phi"] = float(np.mean(p["phi"][b]))
     r["gd_profile"] = float(np.mean(p["gammaDot"][b]))
+    # spheres that got through the lid (the lid is a 1.5 d random layer; at
+    # high shear rates a few hop through its gaps): solid volume in slabs more
+    # than 2 small diameters above the lid's bottom over all flowing solid
+    phi_all = np.nan_to_num(p["phi"])
+    above = p["z"] > c["demProfiles.z_surface_m"] + 2 * c["params.dS"]
+    r["escaped"] = float(phi_all[above].sum() / phi_all.sum()) if phi_all.sum() > 0 else NAN
     # imposed shear rate: least-squares line through the bulk u(z)
     if len(z) >= 2:
         slope, icpt = np.polyfit(z, u, 1)
@@ -737,7 +743,10 @@ def planar_shear(shear, plt):
            "least %g small diameters from the base and the lid. The model is the paper's Fig. 5b prediction: "
            "Eq. 2 with Table 1's planar-shear rows (mu_con 0.6: %s; 0.1: %s; 0.01: %s) weighted by Eqs. 3-5 at "
            "each bulk slab's measured C_i, evaluated (Eq. 1) at the slab's measured I; 'Eq. 2 (f)' uses the "
-           "measured contact fractions as the weights instead." % (
+           "measured contact fractions as the weights instead. 'above the lid': the share of the flowing solid "
+           "volume (time-averaged) in slabs more than 2 small diameters above the lid's bottom, i.e. spheres "
+           "that got through the lid's gaps (the lid is a 1.5 d random layer; they leave the sheared layer, "
+           "which is then thinner by that share)." % (
                SHEAR_WALL_EXCL_D, *("%g / %g / %g" % TABLE1_SHEAR[k] for k in (0.6, 0.1, 0.01))), ""]
     if not shear:
         out += ["No planar-shear profile is in yet.", ""]
@@ -745,20 +754,20 @@ def planar_shear(shear, plt):
     res = [shear_analysis(c) for c in shear]
     out += ["| case | rho_i [kg/m3] | steady | bulk slabs | C_i nominal | C_i bulk | phi | P bulk [Pa] | gd imposed [1/s] | "
             "gd of u(z) fit | fit/imposed | R^2 linear | max dev / span | z(u=0) - z_bed [d] | mean gammaDot | "
-            "I (min-max) | mu DEM (std) | mu Eq. 2 | DEM - Eq. 2 | rms slab | mu Eq. 2 (f) |",
-            "|" + "---|" * 21]
+            "I (min-max) | mu DEM (std) | mu Eq. 2 | DEM - Eq. 2 | rms slab | mu Eq. 2 (f) | above the lid |",
+            "|" + "---|" * 22]
     rhoi = {c["name"]: c.get("params.rhoI", NAN) for c in shear}
     for r in res:
         if r["n_bulk"] == 0:
             out.append("| %s | %g | %s | 0 | %g | no bulk slab |" % (r["name"], rhoi[r["name"]], r["steady"],
-                       r["Ci_nominal"]) + " |" * 15)
+                       r["Ci_nominal"]) + " |" * 16)
             continue
         out.append("| %s | %g | %s | %d | %g | %.3f | %.3f | %.0f | %g | %.2f | %.3f | %.4f | %.3f | %+.2f | %.2f | "
-                   "%.4f (%.4f-%.4f) | %.4f (%.4f) | %.4f | %+.4f | %.4f | %.4f |" % (
+                   "%.4f (%.4f-%.4f) | %.4f (%.4f) | %.4f | %+.4f | %.4f | %.4f | %.2f %% |" % (
                        r["name"], rhoi[r["name"]], r["steady"], r["n_bulk"], r["Ci_nominal"], r["Ci"], r["phi"], r["P"],
                        r["gd_imposed"], r["gd_fit"], r["gd_fit"] / r["gd_imposed"], r["lin_R2"], r["lin_maxdev"],
                        r["u_zero_z_over_dS"], r["gd_profile"], r["I"], r["I_min"], r["I_max"], r["mu"], r["mu_std"], r["mu_eq2"],
-                       r["mu"] - r["mu_eq2"], r.get("rms_eq2", NAN), r["mu_eq2_f"]))
+                       r["mu"] - r["mu_eq2"], r.get("rms_eq2", NAN), r["mu_eq2_f"], 100 * r["escaped"]))
     out += ["", "Contact fractions of the bulk (from the contact counts) against Eqs. 3-5 at the bulk C_i:", "",
             "| case | C_i bulk | f_rr | p_rr | f_ii | p_ii | f_ri | p_ri | f sum |", "|---|---|---|---|---|---|---|---|---|"]
     for r in res:
