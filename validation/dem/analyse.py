@@ -55,6 +55,9 @@ SHEAR_WALL_EXCL_D = 3.0
 # size effect: the reference case and its larger-domain twin (issue 4)
 SIZE_PAIR = ("rock_t25", "rock_t25_L35x20")
 NAN = float("nan")
+# our own gravity-driven mu(I) fits by contact friction (filled by main()'s
+# single-phase section; the planar-shear section compares with them)
+CHUTE_FITS = {}
 
 
 def attr(f, k, default=None):
@@ -410,6 +413,8 @@ def main():
             if which == "all flowing" and t1:
                 ax.plot(Ig, muI(Ig, *t1), "--", color=col, alpha=0.6, label="%s Table 1" % sp)
             d1 = fit[0] - t1[0] if t1 and np.isfinite(fit[0]) else NAN
+            if which == "all flowing" and np.all(np.isfinite(fit)):
+                CHUTE_FITS[round(mc, 3)] = tuple(float(v) for v in fit)
             out.append("| %s (%s) | %g | %d | %s | %.3f (%.3f) | %.3f (%.3f) | %.3f (%.3f) | %s | %s | %s | %s | %s |" % (
                 sp, which, mc, len(sel), ", ".join("%g" % c["params.theta"] for c in sel), fit[0], se[0], fit[1],
                 se[1], fit[2], se[2],
@@ -689,12 +694,18 @@ def shear_single_phase(shear, res):
         qs = [n for n in queued(lambda a: "shear" in a and re.search(r"--Ci (0|1)(\.0*)?(\s|$)", " ".join(a)))
               if not any(n == c["name"] for c in shear)]
         return out + ["None in yet%s." % ((" (queued: %s)" % ", ".join(qs)) if qs else ""), ""]
-    out += ["| case | contact friction | gd [1/s] | I | mu DEM (std) | Table 1 shear mu(I) | DEM - Table 1 |",
-            "|---|---|---|---|---|---|---|"]
+    out += ["| case | contact friction | gd [1/s] | I | mu DEM (std) | Table 1 shear mu(I) | DEM - it | "
+            "Table 1 gravity-driven mu(I) | DEM - it | our chute fit mu(I) | DEM - it |",
+            "|---|---|---|---|---|---|---|---|---|---|---|"]
     for (mc, gd), (c, r) in sorted(single.items()):
-        out.append("| %s | %g | %g | %.4f | %.4f (%.4f) | %.4f | %+.4f |" % (
-            c["name"], mc, gd, r["I"], r["mu"], r["mu_std"], r["mu_eq2"], r["mu"] - r["mu_eq2"]))
-    out.append("")
+        tg = muI(r["I"], *TABLE1[mc]) if mc in TABLE1 else NAN
+        own = muI(r["I"], *CHUTE_FITS[mc]) if mc in CHUTE_FITS else NAN
+        out.append("| %s | %g | %g | %.4f | %.4f (%.4f) | %.4f | %+.4f | %.4f | %+.4f | %s | %s |" % (
+            c["name"], mc, gd, r["I"], r["mu"], r["mu_std"], r["mu_eq2"], r["mu"] - r["mu_eq2"], tg, r["mu"] - tg,
+            "%.4f" % own if np.isfinite(own) else "no chute case", "%+.4f" % (r["mu"] - own) if np.isfinite(own)
+            else "-"))
+    out += ["", "(our chute fit: the 'all flowing' row of the single-phase mu(I) section, gravity-driven chutes; "
+            "a friction without single-phase chute cases has none)", ""]
     rows = []
     for c, r in zip(shear, res):
         if shear_key(c)[1] is not None or not r["n_bulk"]:
