@@ -230,8 +230,8 @@ def shear_analysis(c, excl_d=SHEAR_WALL_EXCL_D):
     r["P"] = float(np.mean(p["P"][b]))
     r["phi"] = float(np.mean(p["phi"][b]))
     r["gd_profile"] = float(np.mean(p["gammaDot"][b]))
-    # spheres that got through the lid (the lid is a 1.5 d random layer; at
-    # high shear rates a few hop through its gaps): solid volume in slabs more
+    # spheres that got through the lid (the lid is a 1.5 d random layer and a
+    # few, ice above all, slip through its gaps): solid volume in slabs more
     # than 2 small diameters above the lid's bottom over all flowing solid
     phi_all = np.nan_to_num(p["phi"])
     above = p["z"] > c["demProfiles.z_surface_m"] + 2 * c["params.dS"]
@@ -590,13 +590,14 @@ def creep_chains(cases, nbin=6, plt=None):
             chain.insert(0, byname[chain[0]["started_from.case"]])
         H = c["params.Hd"] * c["params.dS"]
         tu, uu = math.sqrt(H / G), math.sqrt(G * H)
-        t, u, legs, T = [], [], [], 0.0
+        t, u, legs, starts, T = [], [], [], [], 0.0
         for leg in chain:
             ts = leg["ts"]
             t.append((ts["t"] + T) / tu)
             u.append(ts["u"] / uu)
             legs.append("%s %.4f" % (leg["name"], np.mean(ts["u"]) / uu))
             T += float(ts["t"][-1])
+            starts.append(T / tu)
         t, u = np.concatenate(t), np.concatenate(u)
         if u.size < 2 * nbin or not np.all(np.isfinite(u)):
             continue
@@ -612,7 +613,8 @@ def creep_chains(cases, nbin=6, plt=None):
         se = math.sqrt(cov[0][0])
         # time to the at-rest speed (0.01 sqrt(gH)) if the trend went on
         reach = (0.01 - icpt) / slope if slope + 2 * se < 0 else NAN
-        rows.append((c, chain, t[-1], um, slope, se, bins, legs, reach, t, u, tb, icpt))
+        rows.append({"c": c, "T": t[-1], "um": um, "slope": slope, "icpt": icpt, "se": se, "bins": bins,
+                     "tb": tb, "legs": legs, "reach": reach, "t": t, "u": u, "new_legs": starts[:-1]})
     if not rows:
         return []
     out = ["Layers that creep, over all their legs (speeds in sqrt(gH), times in sqrt(H/g); trend: least-squares "
@@ -620,25 +622,24 @@ def creep_chains(cases, nbin=6, plt=None):
            "with its standard error; at rest when extrapolated: when the trend line reaches 0.01 sqrt(gH)):", "",
            "| theta | species | legs (mean speed of each) | t total | mean speed | mean of each sixth | "
            "trend per 100 | at rest when extrapolated |", "|---|---|---|---|---|---|---|---|"]
-    for c, chain, T, um, slope, se, bins, legs, reach, *_ in rows:
+    for r in rows:
+        c, um = r["c"], r["um"]
         out.append("| %g | %s | %s | %.0f | %.4f | %s | %+.1f +- %.1f %% | %s |" % (
-            c["params.theta"], "rock" if c["params.Ci"] == 0 else "ice", "; ".join(legs), T, um,
-            " ".join("%.4f" % b for b in bins), 100 * 100 * slope / um, 100 * 100 * se / um,
-            ("t = %.0f" % reach) if np.isfinite(reach) else
-            ("no falling trend" if slope >= 0 else "trend within 2 standard errors of 0")))
+            c["params.theta"], "rock" if c["params.Ci"] == 0 else "ice", "; ".join(r["legs"]), r["T"], um,
+            " ".join("%.4f" % b for b in r["bins"]), 100 * 100 * r["slope"] / um, 100 * 100 * r["se"] / um,
+            ("t = %.0f" % r["reach"]) if np.isfinite(r["reach"]) else
+            ("no falling trend" if r["slope"] >= 0 else "trend within 2 standard errors of 0")))
     out.append("")
     if plt is not None:
         fig, ax = plt.subplots(figsize=(7, 3.5))
-        for k, (c, chain, T, um, slope, se, bins, legs, reach, t, u, tb, icpt) in enumerate(rows):
+        for k, r in enumerate(rows):
             col = "C%d" % k
-            lab = "%s %g deg" % ("rock" if c["params.Ci"] == 0 else "ice", c["params.theta"])
-            ax.plot(t, u, "-", color=col, lw=0.5, alpha=0.5, label=lab + " (samples)")
-            ax.plot(tb, bins, "o", color=col, label=lab + " (sixths)")
-            ax.plot(t, icpt + slope * t, "--", color=col, lw=1, label=lab + " (trend)")
-            Tl = 0.0
-            for leg in chain[:-1]:
-                Tl += float(leg["ts"]["t"][-1]) / math.sqrt(c["params.Hd"] * c["params.dS"] / G)
-                ax.axvline(Tl, color=col, lw=0.5, ls=":")
+            lab = "%s %g deg" % ("rock" if r["c"]["params.Ci"] == 0 else "ice", r["c"]["params.theta"])
+            ax.plot(r["t"], r["u"], "-", color=col, lw=0.5, alpha=0.5, label=lab + " (samples)")
+            ax.plot(r["tb"], r["bins"], "o", color=col, label=lab + " (sixths)")
+            ax.plot(r["t"], r["icpt"] + r["slope"] * r["t"], "--", color=col, lw=1, label=lab + " (trend)")
+            for t0 in r["new_legs"]:
+                ax.axvline(t0, color=col, lw=0.5, ls=":")
         ax.axhline(0.01, color="k", lw=0.8, ls=":", label="at rest below")
         labels(ax, "t / sqrt(H/g) (dotted verticals: a new leg)", "mean down-slope speed / sqrt(gH)", 6)
         save_plot(fig, "creep")

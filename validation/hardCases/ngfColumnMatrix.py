@@ -45,15 +45,19 @@ HEADER = """FoamFile
 """
 
 
-def mixture_law(Ci, R):
-    """Eqs. 2-5 for a uniform C_i (independent of the C++ code)."""
+def mixture_law(Ci, R, laws=None):
+    """Eqs. 2-5 for a uniform C_i (independent of the C++ code). laws: the
+    contact laws {"rockRock", "iceIce", "rockIce"} -> (mu1, mu2, I0); default
+    Table 1 with the ice law for rock-ice contacts (friction 0.01)."""
+    if laws is None:
+        laws = {"rockRock": LAWS["rock"], "iceIce": LAWS["ice"], "rockIce": LAWS["ice"]}
     dr, di = (R*D_SMALL, D_SMALL) if R >= 1 else (D_SMALL, D_SMALL/R)
     wr, wi = (1 - Ci)/dr**2, Ci/di**2
     pi = wi/(wr + wi)
     pii, prr = pi*pi, (1 - pi)**2
     pri = 1 - pii - prr
-    r, i = LAWS["rock"], LAWS["ice"]
-    return tuple(pii*i[k] + prr*r[k] + pri*i[k] for k in range(3))
+    r, i, ri = laws["rockRock"], laws["iceIce"], laws["rockIce"]
+    return tuple(pii*i[k] + prr*r[k] + pri*ri[k] for k in range(3))
 
 
 def write_case(folder, c):

@@ -102,18 +102,7 @@ def law_of(c):
         return laws["rockRock" if c["species"] == "rock" else "iceIce"]
     cis = (c["ci"][1:] if c["ci"][0] == "step" else tuple(c["ci"][2]) if c["ci"][0] == "table"
            else (c["ci"][1],))
-    if laws == case_laws({}):
-        mix = [mixture_law(x, c["R"]) for x in cis]
-    else:
-        mix = []
-        for x in cis:
-            # Eqs. 3-5 (as ngfColumnMatrix.mixture_law) with the case's laws
-            dr, di = diameters(c["R"])
-            wr, wi = (1 - x)/dr**2, x/di**2
-            pi = wi/(wr + wi)
-            pii, prr = pi*pi, (1 - pi)**2
-            w = {"iceIce": pii, "rockRock": prr, "rockIce": 1 - pii - prr}
-            mix.append(tuple(sum(w[k]*laws[k][j] for k in w) for j in range(3)))
+    mix = [mixture_law(x, c["R"], laws) for x in cis]
     return min(l[0] for l in mix), min(l[1] for l in mix), None
 
 
