@@ -256,7 +256,6 @@ def shear_analysis(c, excl_d=SHEAR_WALL_EXCL_D):
     ntot = sum(n.values())
     for k in ("rr", "ii", "ri"):
         r["f_" + k] = n[k] / ntot if ntot > 0 else NAN
-    prr, pii, pri = contact_probs(p["C_i"][b], c["params.R"], c["params.dS"])
     Cb = np.clip(p["C_i"][b], 1e-9, 1 - 1e-9)
     prr, pii, pri = contact_probs(Cb, c["params.R"], c["params.dS"])
     r["p_rr"], r["p_ii"], r["p_ri"] = float(np.mean(prr)), float(np.mean(pii)), float(np.mean(pri))

@@ -37,6 +37,9 @@ LAWS = {  # Table 1, gravity-driven
     "rock": (0.38, 0.74, 0.412),   # mu_con 0.6
     "ice": (0.144, 0.44, 0.147),   # mu_con 0.01
 }
+# the contact laws of a case unless it sets its own (granularProperties muI):
+# Table 1, with the ice law for rock-ice contacts (friction 0.01)
+CONTACT_LAWS = {"rockRock": LAWS["rock"], "iceIce": LAWS["ice"], "rockIce": LAWS["ice"]}
 
 HEADER = """FoamFile
 {{
@@ -48,9 +51,8 @@ HEADER = """FoamFile
 def mixture_law(Ci, R, laws=None):
     """Eqs. 2-5 for a uniform C_i (independent of the C++ code). laws: the
     contact laws {"rockRock", "iceIce", "rockIce"} -> (mu1, mu2, I0); default
-    Table 1 with the ice law for rock-ice contacts (friction 0.01)."""
-    if laws is None:
-        laws = {"rockRock": LAWS["rock"], "iceIce": LAWS["ice"], "rockIce": LAWS["ice"]}
+    CONTACT_LAWS."""
+    laws = CONTACT_LAWS if laws is None else laws
     dr, di = (R*D_SMALL, D_SMALL) if R >= 1 else (D_SMALL, D_SMALL/R)
     wr, wi = (1 - Ci)/dr**2, Ci/di**2
     pi = wi/(wr + wi)

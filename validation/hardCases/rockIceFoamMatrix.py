@@ -74,7 +74,7 @@ TUT = os.path.join(ROOT, "tutorials", "chute2D")
 sys.path.insert(0, os.path.join(ROOT, "applications", "test", "cases"))
 sys.path.insert(0, HERE)
 import foamFields as ff  # noqa: E402
-from ngfColumnMatrix import LAWS, D_SMALL, mixture_law  # noqa: E402
+from ngfColumnMatrix import CONTACT_LAWS, D_SMALL, mixture_law  # noqa: E402
 
 G0 = 9.81
 H_TUT = 0.1          # tutorial layer thickness (20 small diameters)
@@ -86,10 +86,10 @@ def diameters(R):
 
 
 def case_laws(c):
-    """The contact laws a case runs with: Table 1 (ngfColumnMatrix.LAWS; the
-    rock-ice contact takes the ice law, friction 0.01) unless its muI entry
-    sets a pair (written into granularProperties muI by write_case)."""
-    laws = {"rockRock": LAWS["rock"], "iceIce": LAWS["ice"], "rockIce": LAWS["ice"]}
+    """The contact laws a case runs with: ngfColumnMatrix.CONTACT_LAWS unless
+    its muI entry sets a pair (written into granularProperties muI by
+    write_case)."""
+    laws = dict(CONTACT_LAWS)
     laws.update({k: tuple(v) for k, v in (c.get("muI") or {}).items()})
     return laws
 
