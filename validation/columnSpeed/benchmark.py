@@ -38,6 +38,8 @@ from solveBvp import Column  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 TUTORIAL = os.path.join(ROOT, "tutorials", "ngfColumn", "segregatedCreep")
+# copies a case as committed, without what a user's run left in it
+COPY_CASE = os.path.join(ROOT, "applications", "utilities", "scripts", "rockIceCopyCase")
 
 ROCK_ROCK = (0.38, 0.74, 0.412)   # Table 1, gravity-driven, mu_con 0.6
 ICE_ICE = (0.144, 0.44, 0.147)    # mu_con 0.01
@@ -65,7 +67,7 @@ def sh(cmd, **kw):
 
 def make_case(tmp, name, edits):
     dst = os.path.join(tmp, name)
-    shutil.copytree(TUTORIAL, dst, ignore=shutil.ignore_patterns("postProcessing", "log.*", "*.png"))
+    subprocess.run([COPY_CASE, TUTORIAL, dst], check=True)
     for f, key, value in edits:
         sh(["foamDictionary", "-entry", key, "-set", value, os.path.join(dst, f)])
     return dst

@@ -71,6 +71,8 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 TUT = os.path.join(ROOT, "tutorials", "chute2D")
+# copies a case as committed, without what a user's run left in it
+COPY_CASE = os.path.join(ROOT, "applications", "utilities", "scripts", "rockIceCopyCase")
 sys.path.insert(0, os.path.join(ROOT, "applications", "test", "cases"))
 sys.path.insert(0, HERE)
 import foamFields as ff  # noqa: E402
@@ -120,7 +122,7 @@ def foam_set(path, key, value):
 
 def write_case(folder, c):
     """Copy the base tutorial into folder and edit it for case c."""
-    shutil.copytree(os.path.join(TUT, base_tutorial(c)), folder)
+    subprocess.run([COPY_CASE, os.path.join(TUT, base_tutorial(c)), folder], check=True)
     shutil.rmtree(os.path.join(folder, "0"), ignore_errors=True)
     shutil.copytree(os.path.join(folder, "0.orig"), os.path.join(folder, "0"))
     H = c["Hd"]*D_SMALL

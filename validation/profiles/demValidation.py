@@ -463,6 +463,8 @@ def machine():
 # ---------------------------------------------------------------- rockIceFoam chute2D
 
 CHUTE2D = os.path.join(ROOT, "tutorials", "chute2D", "segregated")
+# copies a case as committed, without what a user's run left in it
+COPY_CASE = os.path.join(ROOT, "applications", "utilities", "scripts", "rockIceCopyCase")
 
 
 def chute2D_available():
@@ -503,9 +505,8 @@ def run_chute2D(case, laws, model, workdir, cells=40, end_time=30.0, max_dt=0.02
     rheology, mixture, _ = MODELS[model]         # local, NGF or cw-local
     d = os.path.join(workdir, f"{case.name}_chute2D_{model}_{cells}_{end_time:g}")
     shutil.rmtree(d, ignore_errors=True)
-    shutil.copytree(CHUTE2D, d, ignore=lambda dd, names: [
-        n for n in names if n.startswith("log.") or n in ("postProcessing", "0") or n.endswith(".png")
-        or (dd == CHUTE2D and n.replace(".", "").isdigit())])
+    subprocess.run([COPY_CASE, CHUTE2D, d], check=True)
+    shutil.rmtree(os.path.join(d, "0"), ignore_errors=True)
     one = case.species != "mixture"
     th = math.radians(case.theta)
     gp = granular_properties(case, laws, rheology, mixture)

@@ -20,7 +20,7 @@ src="$ROCKICE_PROJECT/tutorials/chute3D/rockIceRelease"
 
 # The mesh and initial fields, once
 base="$work/base"
-cp -r "$src" "$base"
+rockIceCopyCase "$src" "$base" || exit 1
 (
     cd "$base" || exit 1
     rm -rf 0 && cp -r 0.orig 0

@@ -17,7 +17,7 @@ trap 'rm -rf "$work"' EXIT
 
 prepare() {  # tutorial -> meshed case with initial fields in $work/$1.orig
     local c="$work/$1.orig"
-    cp -r "$tut/$1" "$c"
+    rockIceCopyCase "$tut/$1" "$c" || return 1
     (
         cd "$c" || exit 1
         rm -rf 0 && cp -r 0.orig 0

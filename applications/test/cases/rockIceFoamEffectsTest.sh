@@ -17,7 +17,7 @@ work="$(mktemp -d)"
 
 prepare() {  # tutorial name -> case folder, meshed, with initial fields
     local c="$work/$2"
-    cp -r "$tut/$1" "$c"
+    rockIceCopyCase "$tut/$1" "$c" || return 1
     (
         cd "$c" || exit 1
         rm -rf 0 && cp -r 0.orig 0
@@ -90,7 +90,7 @@ bad "C_i outside [0, 1]" "Ci must lie in \[0, 1\]" \
 #    printed, not bounded
 cost() {  # solver folder [faceViscosity] -> seconds per step over steps 21..120
     local c="$work/$2" fv="${3:-interpolated}"
-    cp -r "$tut/rock" "$c"
+    rockIceCopyCase "$tut/rock" "$c" || return 1
     (
         cd "$c" || exit 1
         rm -rf 0 && cp -r 0.orig 0

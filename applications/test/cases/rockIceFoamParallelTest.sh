@@ -53,7 +53,7 @@ fi
 
 prepare() {  # name nx [tutorial] -> meshed case $work/name with nx columns
     local c="$work/$1"
-    cp -r "$tut/${3:-segregated}" "$c"
+    rockIceCopyCase "$tut/${3:-segregated}" "$c" || return 1
     (
         cd "$c" || exit 1
         rm -rf 0 && cp -r 0.orig 0

@@ -10,12 +10,13 @@ nFail=0
 pass() { nPass=$((nPass + 1)); printf 'PASS  %s\n' "$*"; }
 fail() { nFail=$((nFail + 1)); printf 'FAIL  %s\n' "$*"; }
 
-# A fresh copy of a case in a temporary folder; prints the folder
+# A fresh copy of a case as committed (rockIceCopyCase: what a user's run
+# left in the tutorial folder is not copied) in a temporary folder; prints
+# the folder
 copyCase() {
     local dst
     dst="$(mktemp -d)/$(basename "$1")"
-    cp -r "$1" "$dst"
-    rm -rf "$dst/postProcessing" "$dst"/log.*
+    rockIceCopyCase "$1" "$dst" || return 1
     echo "$dst"
 }
 
