@@ -55,8 +55,15 @@
         rhoPhi += segregation->flux()*drhoIce;
     }
 
+    // 0 once no granular material is left (a mass run out of the domain)
+    const scalar granularVolume = fvc::domainIntegrate(alpha1).value();
+    const scalar iceVolume = fvc::domainIntegrate(alpha1*Ci).value();
     Info<< "Ice volume fraction of the granular phase = "
-        << (fvc::domainIntegrate(alpha1*Ci)/fvc::domainIntegrate(alpha1)).value()
+        << (
+               granularVolume > SMALL*gSum(mesh.V())
+             ? iceVolume/granularVolume
+             : scalar(0)
+           )
         << "  Min(" << Ci.name() << ") = " << gMin(Ci.primitiveField())
         << "  Max(" << Ci.name() << ") = " << gMax(Ci.primitiveField())
         << endl;

@@ -45,7 +45,7 @@
             faceForce += tphigPeriodic();
         }
 
-        solve(UEqn == fvc::reconstruct(faceForce));
+        solve(UEqn == fvc::reconstructFlux(faceForce));
 
         fvOptions.correct(U);
     }

@@ -18,6 +18,11 @@ Description
     updates the viscosities, so that the rheology (an NGF solve for
     rheology nonLocal) runs once per step.
 
+    The first phase normally has transportModel granular. Any other
+    viscosity model (Newtonian, for the verification cases of the
+    pressure-velocity coupling such as a dam break) is accepted with a
+    note in the log; the granular rheology is then not used.
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef granularTwoPhaseMixture_H
@@ -43,14 +48,20 @@ public:
     :
         immiscibleIncompressibleTwoPhaseMixture(U, phi)
     {
-        if (!isA<viscosityModels::granular>(nuModel1()))
+        if (!isGranular())
         {
-            FatalIOErrorInFunction(subDict(phase1Name()))
-                << "rockIceFoam: the first phase (" << phase1Name()
-                << ") of " << objectPath() << " must have transportModel "
-                << viscosityModels::granular::typeName << nl
-                << exit(FatalIOError);
+            Info<< "Note: the first phase (" << phase1Name() << ") of "
+                << objectPath() << " has transportModel "
+                << subDict(phase1Name()).get<word>("transportModel")
+                << ", not " << viscosityModels::granular::typeName
+                << ": no granular rheology" << nl << endl;
         }
+    }
+
+    //- Whether the first phase has the granular viscosity model
+    bool isGranular() const
+    {
+        return isA<viscosityModels::granular>(nuModel1());
     }
 
     //- The granular phase's viscosity model
@@ -72,7 +83,7 @@ public:
     //  the yield surface from the strain rate across that face)
     tmp<surfaceScalarField> muf() const
     {
-        if (!granularModel().properties().faceRheology())
+        if (!isGranular() || !granularModel().properties().faceRheology())
         {
             return immiscibleIncompressibleTwoPhaseMixture::muf();
         }

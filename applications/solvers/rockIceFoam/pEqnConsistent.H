@@ -85,7 +85,7 @@
     );
     MRF.makeRelative(phiHbyA);
     // (after phiHbyA: the face flux keeps the face form of the force)
-    HbyA += (rAU - rAtU)*fvc::reconstruct(faceForceOld);
+    HbyA += (rAU - rAtU)*fvc::reconstructFlux(faceForceOld);
 
     if (p_rgh.needReference())
     {

@@ -29,7 +29,7 @@ while (pimple.correctNonOrthogonal())
 
         p_rgh.relax();
 
-        U = HbyA + rAUp*fvc::reconstruct((phig - p_rghEqn.flux())/rAUpf);
+        U = HbyA + rAUp*fvc::reconstructFlux((phig - p_rghEqn.flux())/rAUpf);
         U.correctBoundaryConditions();
         fvOptions.correct(U);
     }

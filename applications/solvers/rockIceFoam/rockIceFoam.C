@@ -51,10 +51,18 @@ Description
     Gravity in periodic directions (cyclic patches) is applied as a body
     force (periodicGravity.H), so that periodic inclined layers are driven.
 
+    The face forces (pressure, buoyancy at the interface) are turned into
+    cell velocities with fvc::reconstructFlux (src/rockIceFvTools,
+    fluxReconstruction), which is exact on meshes at any angle to the
+    coordinate axes; see fluxReconstruction.H for why fvc::reconstruct is
+    not used.
+
     Reused from the v1912 source through include paths: VoF (alphaEqn.H,
     alphaCourantNo.H, setDeltaT.H, setRDeltaT.H, createAlphaFluxes.H) and
-    interFoam (alphaSuSp.H, rhofs.H). Own: createFields.H, hydrostaticInitialisation.H, pRefCorrect.H,
-    alphaEqnSubCycle.H, CiEqn.H, UEqn.H, pEqn.H, periodicGravity.H,
+    interFoam (alphaSuSp.H, rhofs.H). Own: createFields.H,
+    hydrostaticInitialisation.H, pRefCorrect.H, alphaEqnSubCycle.H,
+    CiEqn.H, UEqn.H, pEqn.H (with pEqnInterFoam.H, pEqnConsistent.H and
+    their common tail pEqnCorrect.H), periodicGravity.H,
     granularTwoPhaseMixture.H.
 
 \*---------------------------------------------------------------------------*/
@@ -75,6 +83,7 @@ Description
 #include "processorCyclicPolyPatch.H"
 #include "gravityMeshObject.H"
 #include "fvcSmooth.H"
+#include "fluxReconstruction.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
