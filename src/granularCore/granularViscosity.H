@@ -5,7 +5,7 @@ Description
     Pointwise viscous forms of the granular rheology, for the OpenFOAM
     viscosity models (src/granularRheology), with their regularisation.
 
-    Conventions (design.md section 2):
+    Conventions:
       - gammaDot is the shear rate of simple shear, gammaDot = du/dz; in
         OpenFOAM terms gammaDot = sqrt(2)|symm(grad U)| (viscosityModel::
         strainRate()), which equals du/dz for u = u(z) e_x;

@@ -6,7 +6,7 @@ Class
 
 Description
     Steady, fully developed flow of a granular layer of thickness H on a
-    slope theta (design.md section 2; Cui et al. Section 3.3):
+    slope theta (Cui et al. Section 3.3):
 
       - mu = tan(theta) through the whole layer (momentum balance);
       - pressure, either lithostatic,

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""What accuracy costs in time (issue 7, item 2).
+"""What accuracy costs in time.
 
 For every flowing DEM case in validation/dem/data, the price of each step of
 fidelity, measured on this machine:

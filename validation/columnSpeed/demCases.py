@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""ngfColumn against scipy's solve_bvp on the DEM validation cases (issue 7,
-item 3): the protocol of benchmark.py (a converged ngfColumn reference at
+"""ngfColumn against scipy's solve_bvp on the DEM validation cases: the
+protocol of benchmark.py (a converged ngfColumn reference at
 N = 32000; ngfColumn at N = 400 and 4000 timed in-process and as a whole
 process; solve_bvp from loose to tight tolerance, timed and scored by its
 max error in u against the reference; the speed ratio at matched accuracy),

@@ -3,7 +3,7 @@
 
 Cui et al. (Section 3.3) solve Eq. 7 with G(0) = 0, dG/dz(H) = 0 using
 scipy.integrate.solve_bvp. This module writes the same problem (bounded
-form, design.md section 2) as a first-order system
+form) as a first-order system
 
     y = (G, G', u):  G'' = (1/xi^2)(G - G_loc),  u' = mu G
 

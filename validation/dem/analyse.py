@@ -52,7 +52,7 @@ G = 9.81
 # planar shear: slabs whose centre lies closer than this (in small diameters)
 # to the base or the lid are wall layers and left out of the bulk
 SHEAR_WALL_EXCL_D = 3.0
-# size effect: the reference case and its larger-domain twin (issue 4)
+# size effect: the reference case and its larger-domain twin
 SIZE_PAIR = ("rock_t25", "rock_t25_L35x20")
 NAN = float("nan")
 # our own gravity-driven mu(I) fits by contact friction (filled by main()'s
@@ -510,7 +510,7 @@ def main():
 def flowing_ranges(cases, runs, plt=None):
     """Flowing-range section: every single-phase angle, flowing or at rest,
     the issue's two at-rest requirements, and each species' range."""
-    # issue 4: rock must not flow at 19 deg, ice not at 7 deg (the paper's
+    # the flowing range: rock must not flow at 19 deg, ice not at 7 deg (the paper's
     # steady ranges: ice 9-23 deg, rock 21-35 deg, Section 2.1)
     req = {"rock": (19.0, (21, 35)), "ice": (7.0, (9, 23))}
     out = ["## Flowing ranges", "",

@@ -2,7 +2,7 @@
 """Growth of the lateral (x) variation in a periodic multi-column layer.
 
 A diagnostic of the last failing case of the hard-case matrix ('4 columns,
-step 0.3/0.95 16 deg', rockIceFoamMatrix.py --full; issue 5). The case is
+step 0.3/0.95 16 deg', rockIceFoamMatrix.py --full). The case is
 x-uniform in exact arithmetic: every x-variation comes from round-off. This
 script builds a matrix case (rockIceFoamMatrix.write_case) with nx columns,
 applies dictionary edits, runs rockIceFoam with a field written every

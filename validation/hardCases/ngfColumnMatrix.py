@@ -3,7 +3,7 @@
 
 Each case is a real case folder (constant/granularProperties and
 system/ngfColumnDict, written here) run through the ngfColumn binary, on the
-singular places of the mixture law (design.md section 5): slopes just above
+singular places of the mixture law: slopes just above
 mu1bar and just below mu2bar of each species and of mixtures, slopes above
 mu2bar (accelerating), the concentration edges C_i = 0, 0.001, 0.999, 1,
 sharp and inverted steps, R = 0.5 and 2, layers of 5, 10 and 40 small

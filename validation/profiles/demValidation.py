@@ -471,11 +471,11 @@ def chute2D_available():
     """(True, '') when rockIceFoam is built and tutorials/chute2D is
     committed; otherwise (False, why)."""
     if shutil.which("rockIceFoam") is None:
-        return False, "rockIceFoam is not built (issue 3): chute2D comparison skipped"
+        return False, "rockIceFoam is not built: chute2D comparison skipped"
     tracked = subprocess.run(["git", "-C", ROOT, "ls-files", "tutorials/chute2D/segregated"],
                              capture_output=True, text=True).stdout.strip()
     if not os.path.isdir(CHUTE2D) or not tracked:
-        return False, "tutorials/chute2D is not committed yet (issue 3): chute2D comparison skipped"
+        return False, "tutorials/chute2D is not committed yet: chute2D comparison skipped"
     return True, ""
 
 
@@ -515,7 +515,7 @@ def run_chute2D(case, laws, model, workdir, cells=40, end_time=30.0, max_dt=0.02
         # wellMixed): mu(I) evaluated on the faces and the SIMPLEC pressure
         # coefficient. With interpolated face viscosity and interFoam's
         # coupling the static zones at nuMax lose continuity on fine meshes
-        # (alpha.granular 0.3-1.6 at 80-160 cells; issue 5).
+        # (alpha.granular 0.3-1.6 at 80-160 cells).
         gp += "faceViscosity faceRheology;\n"
         _sub(os.path.join(d, "system", "fvSolution"), r"(PIMPLE\s*\{)", r"\g<1>\n    consistent          yes;")
     open(os.path.join(d, "constant", "granularProperties"), "w").write(gp)

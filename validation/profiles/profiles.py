@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Continuum models against the DEM reference profiles (issue 7, items 1 and 4).
+"""Continuum models against the DEM reference profiles.
 
 For every DEM case in validation/dem/data: an ngfColumn case from the DEM's
 own layer-wise C_i(z), theta, species and flowing thickness H; the local
@@ -578,13 +578,13 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
     mixp = [m for (g, mo, cs, pr), m in pools.items() if g == "mixtures" and mo == "NGF" and m]
     w("")
     if not mixp:
-        w("Target of issue 7 (T <= 0.1 over all mixture cases for NGF with DEM C_i(z)): **not testable "
+        w("Target (T <= 0.1 over all mixture cases for NGF with DEM C_i(z)): **not testable "
           "yet: no mixture case in the DEM data**.")
     else:
         best = min(mixp, key=lambda m: m["max_T"])
         nq = len([n for n in dv.queued_cases() if n.startswith("mix")])
         unsteady = [n for n, c in cases.items() if c.species == "mixture" and not c.steady]
-        w(f"Target of issue 7 (T <= 0.1 over all mixture cases, NGF with DEM C_i(z)): best worst-case "
+        w(f"Target (T <= 0.1 over all mixture cases, NGF with DEM C_i(z)): best worst-case "
           f"T = {best['max_T']:.3f} over the {best['cases']} mixture case(s) in so far (of {nq} queued): "
           + ("**met so far**" if best["max_T"] <= 0.1 else "**not met** (gap measured above)")
           + (f"; DEM not steady by its criterion: {', '.join(unsteady)}" if unsteady else "") + ".")
@@ -717,7 +717,7 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
           f"{math.tan(math.radians(c.theta)):.3f} | {fmt(ratio)} | {fmt(d['phi0.6'][0])} | {fmt(d['phiDEM'][0])} | "
           f"{fmt(d['phi0.6'][1])} | {fmt(d['phiDEM'][1])} |")
     w("")
-    w("## Single-phase rheology check (issue 7 item 4)")
+    w("## Single-phase rheology check")
     w("")
     w("mu(I) of the pure DEM cases (bulk layers) against Table 1: see the coefficient table above and "
       "`plots/muI_single_phase.png`. Per case: the bulk mean of I against Table 1's I at "

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Calibrate the segregation closure on the DEM mixtures (issue 6).
+"""Calibrate the segregation closure on the DEM mixtures.
 
 Stages, each on the DEM case named (skipped, and said so, when that case has
 not landed in validation/dem/data yet):

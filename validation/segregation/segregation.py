@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Predicted segregation against the DEM (issue 6).
+"""Predicted segregation against the DEM.
 
 For every mixture case in validation/dem/data (0 < C_i < 1), segregatingColumn
 runs the 1D transient segregation from the same well-mixed start (size-and-

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Cost per cell per time step, side by side on one mesh (issue 3 benchmark):
+# Cost per cell per time step, side by side on one mesh:
 #   1. Debian's interFoam, Newtonian granular phase (nu 0.1 m2/s)
 #   2. rockIceFoam, local mu(I), one species (rock)
 #   3. rockIceFoam, local mu(I), contact-probability mixture (C_i field)

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Verification of rockIceFoam on the chute2D tutorials (issue 3, item 5):
+# Verification of rockIceFoam on the chute2D tutorials:
 #  1. pure rock, local mu(I), 40 cells across the layer: L2 relative error
 #     of the steady u against the exact Bagnold profile below 2 %;
 #  2. segregated rock-ice with a creeping base, NGF: L2 relative error of u

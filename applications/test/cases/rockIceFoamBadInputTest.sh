@@ -1,5 +1,5 @@
 #!/bin/bash
-# Bad input to rockIceFoam's case dictionaries (issue 5, item 2): each
+# Bad input to rockIceFoam's case dictionaries: each
 # malformed input, made on a meshed copy of tutorials/chute2D/segregated
 # (NGF mixture) or rock (one species), must make rockIceFoam
 #   - exit non-zero,

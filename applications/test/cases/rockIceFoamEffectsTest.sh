@@ -1,6 +1,6 @@
 #!/bin/bash
 # rockIceFoam simulates only the effects a scene names in
-# constant/granularProperties (issue 3, item 3), states them at start-up,
+# constant/granularProperties, states them at start-up,
 # and rejects bad input with an error naming the key and the file:
 #   - one species, local: no C_i or G field, no C_i or G equation, and a
 #     cost per time step within noise of the plain local model (the same

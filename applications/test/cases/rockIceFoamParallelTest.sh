@@ -1,5 +1,5 @@
 #!/bin/bash
-# Determinism and decomposition of rockIceFoam (issue 5, item 3), on copies
+# Determinism and decomposition of rockIceFoam, on copies
 # of tutorials/chute2D/segregated (NGF, rock-ice step 0.3/0.95, 16 deg):
 #  1. the same case run twice (serial) gives bit-identical fields (every
 #     file of the last time folder, byte for byte);
@@ -22,7 +22,7 @@
 #     1.2e-3): the cells above the surface keep a residual alpha of 1e-3 to
 #     1e-9, on which the periodic body force (rho - rho_air) gPeriodic acts
 #     almost as free fall against the air's viscosity alone, so round-off
-#     in that residual is amplified (a known weakness: issue 5 report).
+#     in that residual is amplified (a known weakness).
 #  3. the same two decompositions (and the same tolerances) with the face
 #     rheology, granularProperties faceViscosity faceRheology, on copies of
 #     tutorials/chute2D/wellMixed (local mu(I), C_i 0.5, SIMPLEC coupling):

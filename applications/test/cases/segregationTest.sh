@@ -1,6 +1,6 @@
 #!/bin/bash
 #------------------------------------------------------------------------------
-# End-to-end tests of segregation (issue 6):
+# End-to-end tests of segregation:
 #   - segregatingColumn (1D transient segregation with the quasi-steady NGF
 #     shear) on tutorials/segregatingColumn/wellMixedR1: a well-mixed start
 #     ends segregated (ice up, R = 1), the velocity profile sharpens, the

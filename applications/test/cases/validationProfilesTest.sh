@@ -1,5 +1,5 @@
 #!/bin/bash
-# The validation pipeline of issue 7 end to end, reduced (--ci: no timing
+# The DEM validation pipeline (validation/profiles) end to end, reduced (--ci: no timing
 # repeats, no base-condition study; nothing is timed or asserted on time):
 #
 # 1. validation/profiles on synthetic DEM cases with known answers

@@ -1,6 +1,6 @@
 /*---------------------------------------------------------------------------*\
   rockIceFoam: unit tests of granularCore's pointwise physics
-  (Cui et al. Eqs. 1-5, 8, 9; design.md section 2)
+  (Cui et al. Eqs. 1-5, 8, 9; README.md, "The physics in five lines")
 \*---------------------------------------------------------------------------*/
 
 #include "mixtureRheology.H"

@@ -66,7 +66,7 @@ Description
     rock-ice models let the friction vary with the ice volume fraction
     (Pudasaini & Krautblatter 2014, J. Geophys. Res. Earth Surf.,
     doi:10.1002/2014JF003183; checked against its abstract only: the linear
-    C_i weighting of mu1, mu2 and I0 here is the comparison law of issue 7,
+    C_i weighting of mu1, mu2 and I0 here is the comparison law of validation/profiles,
     not that paper's equations). It has both species and the C_i field
     like contactProbability; muI.rockIce is not used (optional).
 

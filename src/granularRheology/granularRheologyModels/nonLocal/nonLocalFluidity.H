@@ -15,7 +15,7 @@ Description
 
     solved for the field G (its own boundary conditions from the start time,
     e.g. fixedValue 0 on a wall and zeroGradient at the atmosphere) in the
-    bounded form of design.md,
+    bounded form
 
         (1/xi^2) G - lap(G) = (1/xi^2) G_loc,  1/xi^2 = |mu - mu1bar|/(lambda d)^2,
 
