@@ -20,7 +20,9 @@ alpha.granular and Ci of every time folder; writes CASE/frontIce.csv
 instead writes CASE/0/NAME, the bed normal of every cell, (sin theta, 0,
 cos theta) on the chute (x < xKink) and (0, 0, 1) on the run-out: the
 segregation direction (sizeDensityCoeffs directionField) of
-rockIceReleaseSegregating.
+rockIceReleaseSegregating. With a filletRadius R in system/chuteGeometry
+(the body-fitted bed of chuteMesh.py) the cells above the fillet get the
+normal of the fillet, from the cell towards the fillet's centre.
 """
 import argparse
 import math
@@ -78,12 +80,22 @@ def history(case, front):
     return np.array(rows)
 
 
-def write_normal(case, name):
+def write_normal(case, name, kinked=False):
     geo = os.path.join(case, "system", "chuteGeometry")
     th = math.radians(entry(geo, "theta"))
     xKink = entry(geo, "xKink")
-    x = internal_field(os.path.join(case, "0", "C"))[:, 0]
+    C = internal_field(os.path.join(case, "0", "C"))
+    x = C[:, 0]
     n = np.where((x < xKink)[:, None], [math.sin(th), 0.0, math.cos(th)], [0.0, 0.0, 1.0])
+    if "filletRadius" in open(geo).read() and not kinked:
+        # tangent points xKink -/+ R tan(theta/2) cos/1, centre above the second
+        R = entry(geo, "filletRadius")
+        Lt = R*math.tan(th/2)
+        xA, xB = xKink - Lt*math.cos(th), xKink + Lt
+        on = (x > xA) & (x < xB)
+        d = np.stack([xB - x, np.zeros_like(x), R - C[:, 2]], axis=1)
+        d /= np.linalg.norm(d, axis=1)[:, None]
+        n[on] = d[on]
     path = os.path.join(case, "0", name)
     with open(path, "w") as f:
         f.write("FoamFile\n{\n    version 2.0;\n    format ascii;\n    class volVectorField;\n"
@@ -104,9 +116,12 @@ def main():
     ap.add_argument("--front", type=float, default=0.1)
     ap.add_argument("--png", default="frontIce.png")
     ap.add_argument("--writeNormal", metavar="NAME")
+    ap.add_argument("--kinked", action="store_true",
+                    help="with --writeNormal: the normals of the kinked bed even if "
+                         "chuteGeometry has a filletRadius (a stair-stepped mesh)")
     args = ap.parse_args()
     if args.writeNormal:
-        write_normal(args.case, args.writeNormal)
+        write_normal(args.case, args.writeNormal, args.kinked)
         return
     if not 0 < args.front <= 1:
         sys.exit("frontIce.py: --front must be in (0, 1]")
