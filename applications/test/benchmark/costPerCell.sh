@@ -4,10 +4,14 @@
 #   2. rockIceFoam, local mu(I), one species (rock)
 #   3. rockIceFoam, local mu(I), contact-probability mixture (C_i field)
 #   4. rockIceFoam, NGF, contact-probability mixture (C_i and G fields)
+#   5. rockIceFoam, NGF, mixture, segregation sizeDensity (the closure of
+#      tutorials/chute3D/bodyFittedRelease, along -g)
+#   6. the same as 5 on 2 MPI ranks (decomposePar, scotch or hierarchical)
 # on the chute3D mesh (tutorials/chute3D/rockIceRelease, axis-aligned cells),
 # from the released mass, a fixed time step of 1e-3 s, 100 steps; the cost is
 # (ExecutionTime(step 100) - ExecutionTime(step 20))/(80 nCells), the
-# fastest of two runs (the machine is shared). Serial, one run at a time.
+# median of three runs, one run at a time; the load average before each
+# variant and the largest resident set size (per rank) are printed.
 #
 #     applications/test/benchmark/costPerCell.sh [steps]
 set -u
@@ -65,7 +69,7 @@ variant() {  # name -> case folder prepared for that variant
         ;;
     localMixture)
         ;;
-    ngfMixture)
+    ngfMixture|ngfSegregation|ngfSegregation2)
         foamDictionary -entry rheology -set nonLocal "$gp" >/dev/null
         foamDictionary -entry 'interpolationSchemes/interpolate(nu1)' -set harmonic \
             "$c/system/fvSchemes" >/dev/null
@@ -92,8 +96,15 @@ PY
     echo "$c"
 }
 
-cost() {  # solver case -> seconds per step
-    (cd "$2" && "$1" > log.solver 2>&1) || { echo "$1 failed in $2" 1>&2; tail -5 "$2/log.solver" 1>&2; return 1; }
+cost() {  # solver case [np] -> seconds per step; largest RSS [kB] in $2/rss
+    local run=("$1")
+    if [ "${3:-1}" -gt 1 ]
+    then
+        [ "$(id -u)" = 0 ] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+        run=(mpirun -np "$3" -x WM_PROJECT_DIR -x LD_LIBRARY_PATH "$1" -parallel)
+    fi
+    (cd "$2" && /usr/bin/time -f "%M" -o rss "${run[@]}" > log.solver 2>&1) \
+        || { echo "$1 failed in $2" 1>&2; tail -5 "$2/log.solver" 1>&2; return 1; }
     "$py" - "$2/log.solver" <<'PY'
 import sys
 t = [float(l.split()[2]) for l in open(sys.argv[1]) if l.startswith("ExecutionTime = ")]
@@ -101,23 +112,33 @@ print(f"{(t[-1] - t[19])/(len(t) - 20):.6f}")
 PY
 }
 
-printf '%-22s %12s %16s %8s\n' variant "s/step" "us/(cell step)" ratio
+printf '%-22s %12s %16s %8s %10s %12s\n' variant "s/step" "us/(cell step)" ratio "RSS [MB]" "load avg"
 ref=""
-for v in interFoamNewtonian localOneSpecies localMixture ngfMixture
+for v in interFoamNewtonian localOneSpecies localMixture ngfMixture ngfSegregation ngfSegregation2
 do
     solver=rockIceFoam
+    np=1
     [ "$v" = interFoamNewtonian ] && solver="$FOAM_APPBIN/interFoam"
-    best=""
-    for k in 1 2
+    [ "$v" = ngfSegregation2 ] && np=2
+    load="$(cut -d' ' -f1 /proc/loadavg)"
+    times=()
+    rss=0
+    for k in 1 2 3
     do
         c="$(variant "$v")"
-        t="$(cost "$solver" "$c")" || continue
-        best="$(awk -v a="$t" -v b="${best:-1e30}" 'BEGIN { print (a < b ? a : b) }')"
+        t="$(cost "$solver" "$c" "$np")" || continue
+        times+=("$t")
+        r="$(tail -1 "$c/rss")"
+        [ "$r" -gt "$rss" ] && rss="$r"
+        rm -rf "$c"
     done
-    [ -n "$best" ] || { printf '%-22s failed\n' "$v"; continue; }
-    [ -n "$ref" ] || ref="$best"
-    awk -v v="$v" -v t="$best" -v n="$nCells" -v r="$ref" \
-        'BEGIN { printf "%-22s %12.5f %16.3f %8.2f\n", v, t, 1e6*t/n, t/r }'
+    [ "${#times[@]}" -gt 0 ] || { printf '%-22s failed\n' "$v"; continue; }
+    med="$(printf '%s\n' "${times[@]}" | sort -g | awk '{ a[NR] = $1 } END { print (NR % 2 ? a[(NR + 1)/2] : 0.5*(a[NR/2] + a[NR/2 + 1])) }')"
+    [ -n "$ref" ] || ref="$med"
+    awk -v v="$v" -v t="$med" -v n="$nCells" -v r="$ref" -v m="$rss" -v l="$load" \
+        'BEGIN { printf "%-22s %12.5f %16.3f %8.2f %10.1f %12s\n", v, t, 1e6*t/n, t/r, m/1024, l }'
 done
-echo "($nCells cells, $steps steps of 1e-3 s, fastest of two runs)"
+echo "($nCells cells, $steps steps of 1e-3 s, median of three runs; ngfSegregation2: 2 MPI ranks,"
+echo " its us/(cell step) is wall time per cell; RSS: the largest resident set of one process)"
+echo "machine: $(nproc) cores, $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
 rm -rf "$work"
