@@ -91,6 +91,22 @@ s = re.sub(r'"\(bed\|back\|end\|sides\)"\s*\{[^}]*\}',
 s = re.sub(r"atmosphere\s*\{[^}]*\}", "atmosphere { type zeroGradient; }", s)
 open(p, "w").write(s)
 PY
+        if [ "$1" != ngfMixture ]
+        then
+            sed -n '/^sizeDensityCoeffs/,/^}/p' \
+                "$ROCKICE_PROJECT/tutorials/chute3D/bodyFittedRelease/constant/sizeDensityCoeffs" \
+                | sed '/directionField/d' > "$c/constant/sizeDensityCoeffs"
+            sed -i 's/^segregation *none;.*/segregation sizeDensity;\n#include "sizeDensityCoeffs"/' "$gp"
+            grep -q '^segregation sizeDensity;' "$gp" || echo "variant $1: segregation not switched on" 1>&2
+            foamDictionary -entry libs -add '("libgranularSegregation.so")' \
+                "$c/system/controlDict" >/dev/null
+        fi
+        if [ "$1" = ngfSegregation2 ]
+        then
+            foamDictionary -entry numberOfSubdomains -set 2 "$c/system/decomposeParDict" >/dev/null
+            foamDictionary -entry coeffs/n -set "(2 1 1)" "$c/system/decomposeParDict" >/dev/null
+            decomposePar -case "$c" > "$c/log.decomposePar" 2>&1 || echo "decomposePar failed" 1>&2
+        fi
         ;;
     esac
     echo "$c"
