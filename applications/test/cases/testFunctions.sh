@@ -17,6 +17,8 @@ copyCase() {
     local dst
     dst="$(mktemp -d)/$(basename "$1")"
     rockIceCopyCase "$1" "$dst" || return 1
+    # a copy of a test's own prepared case keeps its mesh, not its outputs
+    rm -rf "$dst/postProcessing" "$dst"/log.*
     echo "$dst"
 }
 
