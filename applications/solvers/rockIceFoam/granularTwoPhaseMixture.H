@@ -18,10 +18,11 @@ Description
     updates the viscosities, so that the rheology (an NGF solve for
     rheology nonLocal) runs once per step.
 
-    The first phase normally has transportModel granular. Any other
-    viscosity model (Newtonian, for the verification cases of the
-    pressure-velocity coupling such as a dam break) is accepted with a
-    note in the log; the granular rheology is then not used.
+    The first phase has transportModel granular, unless
+    constant/granularProperties says rheology none: then any other
+    viscosity model is accepted (Newtonian, for the verification cases of
+    the pressure-velocity coupling such as a dam break) with a note in the
+    log, and no granular rheology is used.
 
 \*---------------------------------------------------------------------------*/
 
@@ -40,21 +41,32 @@ class granularTwoPhaseMixture
 {
 public:
 
+    //- Construct; noGranularRheology: granularProperties' rheology none
     granularTwoPhaseMixture
     (
         const volVectorField& U,
-        const surfaceScalarField& phi
+        const surfaceScalarField& phi,
+        const bool noGranularRheology
     )
     :
         immiscibleIncompressibleTwoPhaseMixture(U, phi)
     {
+        if (!isGranular() && !noGranularRheology)
+        {
+            FatalIOErrorInFunction(subDict(phase1Name()))
+                << "rockIceFoam: the first phase (" << phase1Name()
+                << ") of " << objectPath() << " must have transportModel "
+                << viscosityModels::granular::typeName
+                << " (or constant/granularProperties rheology none, for a"
+                << " case without granular material)" << nl
+                << exit(FatalIOError);
+        }
         if (!isGranular())
         {
-            Info<< "Note: the first phase (" << phase1Name() << ") of "
-                << objectPath() << " has transportModel "
+            Info<< "Note: rheology none: the first phase (" << phase1Name()
+                << ") of " << objectPath() << " has transportModel "
                 << subDict(phase1Name()).get<word>("transportModel")
-                << ", not " << viscosityModels::granular::typeName
-                << ": no granular rheology" << nl << endl;
+                << "; no granular rheology" << nl << endl;
         }
     }
 

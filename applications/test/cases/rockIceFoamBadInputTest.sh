@@ -128,6 +128,12 @@ bad segregated "Ci = 1.5 uniform in 0/Ci" "Ci" "0/Ci" \
 bad segregated "Ci = -0.01 in one cell of 0/Ci" "Ci" "0/Ci" \
     "$setCi 3 -0.01"
 bad segregated "NGF without a G field" "0/G" "0/G" "rm 0/G"
+bad segregated "alpha.granular = 1.5 uniform in 0/alpha.granular" "alpha.granular" "0/alpha.granular" \
+    "foamDictionary 0/alpha.granular -entry internalField -set 'uniform 1.5'"
+bad segregated "alpha.granular = -0.3 uniform in 0/alpha.granular" "alpha.granular" "0/alpha.granular" \
+    "foamDictionary 0/alpha.granular -entry internalField -set 'uniform -0.3'"
+bad segregated "G = -1 uniform in 0/G" "G must be >= 0" "0/G" \
+    "foamDictionary 0/G -entry internalField -set 'uniform -1'"
 
 # constant/g
 bad segregated "g with two components" "value|g" "constant/g" \

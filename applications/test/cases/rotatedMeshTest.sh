@@ -99,7 +99,8 @@ do
         liquid)
             sed -i 's/^internalField   uniform 0;/internalField   uniform 1;/' "$c/0/alpha.granular"
             setEntry "$c/constant/transportProperties" granular \
-                "{ transportModel Newtonian; nu 1e-06; rho 1000; }" ;;
+                "{ transportModel Newtonian; nu 1e-06; rho 1000; }"
+            setEntry "$c/constant/granularProperties" rheology none ;;
         granular)
             sed -i 's/^internalField   uniform 0;/internalField   uniform 1;/' "$c/0/alpha.granular" ;;
         esac

@@ -8,6 +8,7 @@ Foam::granularProperties::rheologyTypeNames
 ({
     { rheologyType::local, "local" },
     { rheologyType::nonLocal, "nonLocal" },
+    { rheologyType::none, "none" },
 });
 
 const Foam::Enum<Foam::granularProperties::mixtureType>

@@ -12,6 +12,7 @@ Description
 
     \verbatim
     rheology    nonLocal;            // local | nonLocal   (Eq. 1 / Eqs. 6-9)
+                                     // | none (no granular phase)
     mixture     contactProbability;  // oneSpecies | contactProbability (Eqs. 2-5)
                                      // | concentrationWeighted
     segregation none;                // a segregationModel name
@@ -103,7 +104,10 @@ class granularProperties
 {
 public:
 
-    enum class rheologyType { local, nonLocal };
+    //- none: no granular rheology; the first phase of transportProperties
+    //  keeps its own viscosity model (verification cases of the flow
+    //  solver, e.g. a Newtonian dam break)
+    enum class rheologyType { local, nonLocal, none };
     enum class mixtureType { oneSpecies, contactProbability, concentrationWeighted };
 
     static const Enum<rheologyType> rheologyTypeNames;

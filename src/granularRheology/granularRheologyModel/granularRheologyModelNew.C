@@ -13,6 +13,16 @@ Foam::autoPtr<Foam::granularRheologyModel> Foam::granularRheologyModel::New
         granularProperties::rheologyTypeNames[props.rheology()]
     );
 
+    if (props.rheology() == granularProperties::rheologyType::none)
+    {
+        FatalErrorInFunction
+            << "rheology none in constant/granularProperties" << nl
+            << "    means no granular phase: the first phase of"
+            << " constant/transportProperties must then not have"
+            << " transportModel granular" << nl
+            << exit(FatalError);
+    }
+
     auto cstrIter = dictionaryConstructorTablePtr_->cfind(modelType);
 
     if (!cstrIter.found())

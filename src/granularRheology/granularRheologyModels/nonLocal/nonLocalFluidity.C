@@ -51,6 +51,16 @@ Foam::granularRheologyModels::nonLocalFluidity::nonLocalFluidity
             << " [0 0 -1 0 0 0 0] (1/s), found " << G_.dimensions()
             << exit(FatalError);
     }
+    // G = gammaDot/mu >= 0 (Eq. 6); the update keeps it so
+    const scalar Gmin = gMin(G_.primitiveField());
+    if (Gmin < 0)
+    {
+        FatalErrorInFunction
+            << "Invalid fluidity in " << G_.objectPath() << nl
+            << "    G must be >= 0 (Eq. 6: G = gammaDot/mu), found min "
+            << Gmin << nl
+            << exit(FatalError);
+    }
 }
 
 
