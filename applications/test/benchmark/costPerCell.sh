@@ -155,6 +155,7 @@ do
         'BEGIN { printf "%-22s %12.5f %16.3f %8.2f %10.1f %12s\n", v, t, 1e6*t/n, t/r, m/1024, l }'
 done
 echo "($nCells cells, $steps steps of 1e-3 s, median of three runs; ngfSegregation2: 2 MPI ranks,"
-echo " its us/(cell step) is wall time per cell; RSS: the largest resident set of one process)"
+echo " its time is the master rank's ExecutionTime, which MPI's busy waiting keeps at the wall time;"
+echo " RSS: the largest resident set of one process)"
 echo "machine: $(nproc) cores, $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
 rm -rf "$work"
