@@ -79,18 +79,7 @@ const dimensionedScalar& rho2 = mixture.rho2();
 // The phase fraction as read (0/ or a restart time): a run writes it within
 // the MULES bounds (a few 1e-6 at most), so values outside [0, 1] by more
 // than 1e-3 are input errors
-{
-    const scalar lo = gMin(alpha1.primitiveField());
-    const scalar hi = gMax(alpha1.primitiveField());
-    if (lo < -1e-3 || hi > 1 + 1e-3)
-    {
-        FatalErrorInFunction
-            << "Invalid phase fraction in " << alpha1.objectPath() << nl
-            << "    " << alpha1.name() << " must lie in [0, 1], found ["
-            << lo << ", " << hi << "]" << nl
-            << exit(FatalError);
-    }
-}
+checkFraction(alpha1, "phase fraction", 1e-3);
 
 if (alpha1.name() != granular.alphaName())
 {

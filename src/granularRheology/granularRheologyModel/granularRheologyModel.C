@@ -12,18 +12,29 @@ namespace Foam
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-void Foam::checkConcentration(const volScalarField& Ci)
+void Foam::checkFraction
+(
+    const volScalarField& f,
+    const word& what,
+    const scalar tol
+)
 {
-    const scalar lo = gMin(Ci.primitiveField());
-    const scalar hi = gMax(Ci.primitiveField());
-    if (lo < -SMALL || hi > 1 + SMALL)
+    const scalar lo = gMin(f.primitiveField());
+    const scalar hi = gMax(f.primitiveField());
+    if (lo < -tol || hi > 1 + tol)
     {
         FatalErrorInFunction
-            << "Invalid ice concentration in " << Ci.objectPath() << nl
-            << "    " << Ci.name() << " must lie in [0, 1], found ["
+            << "Invalid " << what << " in " << f.objectPath() << nl
+            << "    " << f.name() << " must lie in [0, 1], found ["
             << lo << ", " << hi << "]" << nl
             << exit(FatalError);
     }
+}
+
+
+void Foam::checkConcentration(const volScalarField& Ci)
+{
+    checkFraction(Ci, "ice concentration", SMALL);
 }
 
 

@@ -146,6 +146,10 @@ const volScalarField& lookupOrReadConcentration
     const fvMesh& mesh
 );
 
+//- Check that a volume fraction (what: its name in the message) lies in
+//  [-tol, 1 + tol] (FatalError naming the field's file otherwise)
+void checkFraction(const volScalarField& f, const word& what, const scalar tol);
+
 //- Check that a concentration field lies in [0, 1] (FatalError naming the
 //  field's file otherwise)
 void checkConcentration(const volScalarField& Ci);

@@ -3,8 +3,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "fluxReconstruction.H"
-#include "emptyFvPatch.H"
-#include "wedgeFvPatch.H"
 #include "extrapolatedCalculatedFvPatchFields.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
