@@ -16,10 +16,15 @@ leaves [-alphaTol, 1 + alphaTol].
 """
 import argparse
 import os
-import re
 import sys
 
 import numpy as np
+
+# the project's field readers (copies of this script run outside the tree)
+ROOT = os.environ.get("ROCKICE_PROJECT",
+                      os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+sys.path.insert(0, os.path.join(ROOT, "applications", "test", "cases"))
+import foamFields as ff  # noqa: E402
 
 
 def series(path):
@@ -46,21 +51,6 @@ def balance(case):
     return (V[-1, 1] - V0 + mist + other)/V0, mist/V0, other/V0
 
 
-def alpha_bounds(case):
-    """(min, max, steps) of alpha.granular over every step (alphaBounds)"""
-    root = os.path.join(case, "postProcessing", "alphaBounds")
-    lo, hi, n = float("inf"), -float("inf"), 0
-    for t in sorted(os.listdir(root)):
-        for name in os.listdir(os.path.join(root, t)):
-            for line in open(os.path.join(root, t, name)):
-                if line.startswith("#") or not line.strip():
-                    continue
-                # time field min (location) max (location)
-                p = re.sub(r"\([^)]*\)", " ", line).split()
-                lo, hi, n = min(lo, float(p[2])), max(hi, float(p[3])), n + 1
-    return lo, hi, n
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("case")
@@ -72,10 +62,10 @@ def main():
         imbalance, outflow, other = balance(args.case)
     except (OSError, IndexError):
         sys.exit(f"massCheck.py: no granularVolume/granularOutflow output in {args.case}/postProcessing")
-    try:
-        lo, hi, n = alpha_bounds(args.case)
-    except OSError:
+    bounds = ff.min_max_history(args.case, "alphaBounds")
+    if bounds is None:
         sys.exit(f"massCheck.py: no alphaBounds output in {args.case}/postProcessing")
+    lo, hi, n = bounds
     print(f"granular volume balance {imbalance:.2e} relative (limit {args.maxImbalance:g}); "
           f"mist out through the atmosphere {100*outflow:.4f} % (limit {100*args.maxOutflow:g} %); "
           f"out through other boundaries {100*other:.4f} %; "

@@ -220,19 +220,7 @@ ALPHA_BOUNDS_FO = """    alphaBounds
 def alpha_bounds(folder):
     """(min, max, number of steps) of alpha.granular over every time step,
     from the alphaBounds function object (fieldMinMax); None if absent."""
-    root = os.path.join(folder, "postProcessing", "alphaBounds")
-    lo, hi, n = math.inf, -math.inf, 0
-    if not os.path.isdir(root):
-        return None
-    for t in os.listdir(root):
-        for name in os.listdir(os.path.join(root, t)):
-            for line in open(os.path.join(root, t, name)):
-                if line.startswith("#") or not line.strip():
-                    continue
-                # Time field min (location) [proc] max (location) [proc]
-                p = re.sub(r"\([^)]*\)", " ", line).split()
-                lo, hi, n = min(lo, float(p[2])), max(hi, float(p[3] if len(p) == 4 else p[4])), n + 1
-    return (lo, hi, n) if n else None
+    return ff.min_max_history(folder, "alphaBounds")
 
 
 def sh(folder, *cmd, log):

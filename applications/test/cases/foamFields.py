@@ -1,5 +1,7 @@
 """Minimal readers of OpenFOAM ascii fields for the end-to-end case tests
 (sourced by the *Test.sh scripts through /usr/bin/python3)."""
+import math
+import os
 import re
 
 import numpy as np
@@ -56,3 +58,22 @@ def log_times(log):
             t.append(cur)
             e.append(float(line.split()[2]))
     return np.array(t), np.array(e)
+
+
+def min_max_history(folder, name):
+    """(min, max, number of steps) over every line of the fieldMinMax
+    function object NAME of a case (postProcessing/NAME/<time>/*.dat);
+    None if it wrote nothing."""
+    root = os.path.join(folder, "postProcessing", name)
+    lo, hi, n = math.inf, -math.inf, 0
+    if not os.path.isdir(root):
+        return None
+    for t in os.listdir(root):
+        for f in os.listdir(os.path.join(root, t)):
+            for line in open(os.path.join(root, t, f)):
+                if line.startswith("#") or not line.strip():
+                    continue
+                # Time field min (location) [proc] max (location) [proc]
+                p = re.sub(r"\([^)]*\)", " ", line).split()
+                lo, hi, n = min(lo, float(p[2])), max(hi, float(p[3] if len(p) == 4 else p[4])), n + 1
+    return (lo, hi, n) if n else None
