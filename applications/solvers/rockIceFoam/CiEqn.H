@@ -25,6 +25,15 @@
 {
     volScalarField& Ci = CiPtr.ref();
 
+    // constant/granularProperties re-read (runTimeModifiable): the model
+    // re-reads its <segregation>Coeffs (the model type stays the one the
+    // run started with)
+    if (granular.revision() != segregationRevision)
+    {
+        segregation->read(granular.segregationCoeffs());
+        segregationRevision = granular.revision();
+    }
+
     // Without segregation a uniform C_i (cells and boundaries) stays uniform:
     // the bounded form has that exact solution. The solve is skipped, as a
     // uniform field also defeats the solver's residual normalisation (it

@@ -33,7 +33,7 @@ volVectorField U
 
 // The scene: the one dictionary that names the simulated effects
 Info<< "Reading granularProperties\n" << endl;
-const granularProperties granular(granularPropertiesDict(mesh));
+const granularProperties& granular = granularProperties::New(mesh);
 granular.writeSummary(Info);
 Info<< endl;
 
@@ -97,7 +97,7 @@ granularTwoPhaseMixture mixture
 (
     U,
     phi,
-    granular.rheology() == granularProperties::rheologyType::none
+    !granular.hasRheology()
 );
 
 volScalarField& alpha1(mixture.alpha1());
@@ -247,6 +247,9 @@ if (CiPtr.valid())
         CiPtr()
     );
 }
+// The parse of granularProperties the segregation model last read (CiEqn.H
+// re-reads its coefficients after the file changed)
+label segregationRevision = granular.revision();
 
 #include "createMRF.H"
 #include "createFvOptions.H"

@@ -54,6 +54,8 @@ badCase "phi above one"         granularProperties "phi" \
     "setEntry $props phi 1.5"
 badCase "negative lambda"       granularProperties "lambda" \
     "setEntry $props nonLocalCoeffs/lambda -0.4"
+badCase "misspelled lambda"     granularProperties "lamda.*did you mean 'lambda'" \
+    "foamDictionary -entry nonLocalCoeffs/lamda -add 0.4 $props >/dev/null"
 badCase "missing species entry" granularProperties "ice" \
     "foamDictionary -entry species/ice -remove $props >/dev/null"
 badCase "wrong type for mu1"    granularProperties "mu1" \

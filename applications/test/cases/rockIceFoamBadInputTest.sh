@@ -104,6 +104,12 @@ bad segregated "lambda = -0.4" "lambda" "granularProperties" \
     "setEntry $gp nonLocalCoeffs/lambda -0.4"
 bad segregated "rheology misspelled (nonlocal)" "nonlocal" "granularProperties" \
     "setEntry $gp rheology nonlocal"
+bad segregated "nonLocalCoeffs key misspelled (lamda): the nearest key named" "lamda.*did you mean 'lambda'" "granularProperties" \
+    "foamDictionary -entry nonLocalCoeffs/lamda -add 0.4 $gp"
+bad segregated "nonLocalCoeffs missing for rheology nonLocal" "nonLocalCoeffs|lambda" "granularProperties" \
+    "foamDictionary -entry nonLocalCoeffs -remove $gp"
+bad rock "an entry in localCoeffs (the local rheology has none)" "lambda.*takes no entries" "granularProperties" \
+    "foamDictionary -entry localCoeffs -add '{ lambda 0.4; }' $gp"
 bad segregated "unknown mixture (contactProb)" "contactProb" "granularProperties" \
     "setEntry $gp mixture contactProb"
 bad segregated "unknown segregation model (grayThornton)" "grayThornton" "granularProperties" \

@@ -54,7 +54,7 @@ check() {  # tutorial "CiWritten CiSolved(yes|no|uniform)" expectG summaryPatter
 }
 check rock "no no" no "rheology    local.*|mixture     oneSpecies \(rock\)"
 check wellMixed "yes uniform" no "mixture     contactProbability"
-check segregated "yes yes" yes "rheology    nonLocal \(NGF"
+check segregated "yes yes" yes "rheology    nonLocal \(nonLocalCoeffs: lambda 0.4"
 
 # 3b. The same mixture with C_i non-uniform (0.2 in the lower half): its
 #     equation is solved and C_i stays in [0.2, 0.5]

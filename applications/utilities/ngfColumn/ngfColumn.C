@@ -283,7 +283,7 @@ int main(int argc, char *argv[])
             {"case", caseDir},
             {"granularProperties", propsFile},
             {"columnDict", columnFile},
-            {"rheology", granularProperties::rheologyTypeNames[props.rheology()]},
+            {"rheology", props.rheology()},
             {"mixture", granularProperties::mixtureTypeNames[props.mixture()]},
             {"lambda", str(s.lambda)},
             {"theta_deg", str(s.theta*180/M_PI)},

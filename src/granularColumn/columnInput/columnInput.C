@@ -1,4 +1,6 @@
 #include "columnInput.H"
+#include "localMuI.H"
+#include "nonLocalFluidity.H"
 #include "inputError.H"
 #include "IFstream.H"
 #include "OSspecific.H"
@@ -214,7 +216,28 @@ granularCore::columnSettings Foam::columnInput::settings
 
     s.H = dict.getCheck<scalar>("H", scalarMinMax::ge(VSMALL));
     s.phi = props_.phi();
-    s.lambda = props_.lambda();
+    // The rheology's own coefficients, read as the OpenFOAM model reads them
+    if (props_.rheology() == granularRheologyModels::nonLocalFluidity::typeName)
+    {
+        s.lambda = granularRheologyModels::nonLocalFluidity::readCoeffs
+        (
+            props_.coeffsDict(props_.rheology())
+        ).lambda;
+    }
+    else if (props_.rheology() == granularRheologyModels::localMuI::typeName)
+    {
+        s.lambda = 0;
+    }
+    else
+    {
+        FatalIOErrorInFunction(props_.dict())
+            << "Unknown granular rheology " << props_.rheology()
+            << " (entry rheology of " << props_.dict().name() << ")" << nl
+            << "    valid for the column: "
+            << granularRheologyModels::localMuI::typeName << ' '
+            << granularRheologyModels::nonLocalFluidity::typeName << nl
+            << exit(FatalIOError);
+    }
     s.nCells = dict.getCheckOrDefault<label>
     (
         "nCells", nCellsDefault, labelMinMax(2, nCellsMax)

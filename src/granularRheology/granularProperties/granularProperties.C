@@ -3,16 +3,10 @@
 #include <algorithm>
 #include <vector>
 #include "IOstreams.H"
+#include "IOdictionary.H"
+#include "Time.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
-
-const Foam::Enum<Foam::granularProperties::rheologyType>
-Foam::granularProperties::rheologyTypeNames
-({
-    { rheologyType::local, "local" },
-    { rheologyType::nonLocal, "nonLocal" },
-    { rheologyType::none, "none" },
-});
 
 const Foam::Enum<Foam::granularProperties::mixtureType>
 Foam::granularProperties::mixtureTypeNames
@@ -50,14 +44,16 @@ std::size_t editDistance(const std::string& a, const std::string& b)
     return row[b.size()];
 }
 
-// A misspelt key would otherwise be ignored and its default used: every
-// entry of dict must be one of the known keys (or, with anyCoeffs, a
-// <model>Coeffs dictionary of a model that may be selected instead)
-void checkKeys
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+void Foam::checkKeys
 (
     const dictionary& dict,
     std::initializer_list<const char*> known,
-    const bool anyCoeffs = false
+    const bool anyCoeffs
 )
 {
     for (const entry& e : dict)
@@ -71,6 +67,13 @@ void checkKeys
         for (const char* k : known)
         {
             found = found || key == k;
+        }
+        if (!found && known.size() == 0)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown entry '" << key << "' in " << dict.name()
+                << " (this dictionary takes no entries)" << nl
+                << exit(FatalIOError);
         }
         if (!found)
         {
@@ -102,6 +105,12 @@ void checkKeys
     }
 }
 
+
+namespace
+{
+
+using namespace Foam;
+
 granularCore::species readSpecies(const dictionary& speciesDict, const word& name)
 {
     const dictionary& d = speciesDict.subDict(name);
@@ -124,6 +133,47 @@ granularCore::muILaw readLaw(const dictionary& muIDict, const word& name)
         d.getCheck<scalar>("I0", scalarMinMax::ge(VSMALL))
     };
 }
+
+//- constant/granularProperties registered in a mesh database: the file's
+//  dictionary and its parse, re-parsed when the file changes
+class registeredGranularProperties
+:
+    public IOdictionary,
+    public granularProperties
+{
+public:
+
+    TypeName("registeredGranularProperties");
+
+    explicit registeredGranularProperties(const objectRegistry& db)
+    :
+        IOdictionary
+        (
+            IOobject
+            (
+                "granularProperties",
+                db.time().constant(),
+                db,
+                IOobject::MUST_READ_IF_MODIFIED,
+                IOobject::NO_WRITE
+            )
+        ),
+        granularProperties(static_cast<const dictionary&>(*this))
+    {}
+
+    //- Re-read the file (runTimeModifiable) and parse it again
+    virtual bool read()
+    {
+        if (regIOobject::read())
+        {
+            granularProperties::read(*this);
+            return true;
+        }
+        return false;
+    }
+};
+
+defineTypeNameAndDebug(registeredGranularProperties, 0);
 
 } // End anonymous namespace
 
@@ -156,13 +206,12 @@ const Foam::dictionary& Foam::dictionaryOfKey
 
 Foam::granularProperties::granularProperties(const dictionary& dict)
 :
-    rheology_(rheologyType::local),
+    revision_(0),
+    rheology_("none"),
     mixture_(mixtureType::oneSpecies),
     segregation_("none"),
     oneSpeciesName_("rock"),
     phi_(0.6),
-    lambda_(0),
-    nonLocalCorr_(1),
     nuMax_(1e3),
     viscosityAlpha_(1),
     faceRheology_(false),
@@ -172,6 +221,30 @@ Foam::granularProperties::granularProperties(const dictionary& dict)
     GName_("G")
 {
     read(dict);
+}
+
+
+// * * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * //
+
+const Foam::granularProperties& Foam::granularProperties::New
+(
+    const objectRegistry& db
+)
+{
+    const word name("granularProperties");
+    if (!db.foundObject<registeredGranularProperties>(name))
+    {
+        if (db.foundObject<regIOobject>(name))
+        {
+            FatalErrorInFunction
+                << "An object called " << name << " of another type is"
+                << " already registered in " << db.name() << nl
+                << exit(FatalError);
+        }
+        registeredGranularProperties* ptr = new registeredGranularProperties(db);
+        ptr->IOdictionary::store();
+    }
+    return db.lookupObject<registeredGranularProperties>(name);
 }
 
 
@@ -196,29 +269,18 @@ void Foam::granularProperties::read(const dictionary& dict)
         {"pMin", "gammaDotMin", "muEpsilon", "nuMax"}
     );
     checkKeys(dict.subOrEmptyDict("fields"), {"p", "alpha", "Ci", "G"});
-    checkKeys(dict.subOrEmptyDict("nonLocalCoeffs"), {"lambda", "nCorr"});
     checkKeys(dict.subOrEmptyDict("oneSpeciesCoeffs"), {"species"});
-    rheology_ = rheologyTypeNames.get("rheology", dict);
+    dict_ = dict;
+    ++revision_;
+    // Which rheology models exist is the run-time selection table's
+    // business (granularRheologyModel::New); here only the name
+    rheology_ = dict.get<word>("rheology");
     mixture_ = mixtureTypeNames.get("mixture", dict);
     segregation_ = dict.getOrDefault<word>("segregation", "none");
-    segregationCoeffs_ =
-        dict.subOrEmptyDict(segregation_ + "Coeffs");
     phi_ = dict.getCheckOrDefault<scalar>
     (
         "phi", 0.6, scalarMinMax(VSMALL, 1)
     );
-
-    lambda_ = 0;
-    nonLocalCorr_ = 1;
-    if (nonLocal())
-    {
-        const dictionary& nlDict = dict.subDict("nonLocalCoeffs");
-        lambda_ = nlDict.getCheck<scalar>("lambda", scalarMinMax::ge(VSMALL));
-        nonLocalCorr_ = nlDict.getCheckOrDefault<label>
-        (
-            "nCorr", 1, labelMinMax::ge(1)
-        );
-    }
 
     const dictionary& speciesDict = dict.subDict("species");
     const dictionary& muIDict = dict.subDict("muI");
@@ -347,16 +409,6 @@ void Foam::granularProperties::read(const dictionary& dict)
                 << exit(FatalIOError);
         }
         faceRheology_ = fv == "faceRheology";
-        if (faceRheology_ && nonLocal())
-        {
-            FatalIOErrorInFunction(dict)
-                << "Invalid entry faceViscosity faceRheology in "
-                << dict.name() << nl
-                << "    only for rheology local (the NGF face viscosity is"
-                << " the face mean of the fluidity: fvSchemes"
-                << " interpolate(nu1) harmonic)" << nl
-                << exit(FatalIOError);
-        }
     }
 
     // Field names (all optional)
@@ -371,15 +423,25 @@ void Foam::granularProperties::read(const dictionary& dict)
 void Foam::granularProperties::writeSummary(Ostream& os) const
 {
     os  << "Granular effects:" << nl
-        << "    rheology    " << rheologyTypeNames[rheology_];
-    if (nonLocal())
+        << "    rheology    " << rheology_;
+    const dictionary coeffs(coeffsDict(rheology_));
+    if (coeffs.size())
     {
-        os  << " (NGF, Eqs. 6-9, lambda = " << lambda_ << ")" << nl;
+        os  << " (" << rheology_ << "Coeffs:";
+        for (const entry& e : coeffs)
+        {
+            os  << ' ' << e.keyword();
+            if (e.isStream())
+            {
+                for (const token& t : e.stream())
+                {
+                    os  << ' ' << t;
+                }
+            }
+        }
+        os  << ")";
     }
-    else
-    {
-        os  << " (mu(I), Eq. 1)" << nl;
-    }
+    os  << nl;
     os  << "    mixture     " << mixtureTypeNames[mixture_];
     if (mixture_ == mixtureType::concentrationWeighted)
     {
@@ -406,10 +468,6 @@ void Foam::granularProperties::writeSummary(Ostream& os) const
     if (isMixture())
     {
         os  << ", " << CiName_;
-    }
-    if (nonLocal())
-    {
-        os  << ", " << GName_;
     }
     os  << nl
         << "    regularisation pMin " << regularisation_.pMin

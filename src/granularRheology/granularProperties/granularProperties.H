@@ -11,7 +11,8 @@ Description
     effects; everything that is off allocates nothing and solves nothing.
 
     \verbatim
-    rheology    nonLocal;            // local | nonLocal   (Eq. 1 / Eqs. 6-9)
+    rheology    nonLocal;            // a granularRheologyModel: local
+                                     // (Eq. 1) | nonLocal (Eqs. 6-9)
                                      // | none (no granular phase)
     mixture     contactProbability;  // oneSpecies | contactProbability (Eqs. 2-5)
                                      // | concentrationWeighted
@@ -31,9 +32,9 @@ Description
         rockIce  { mu1 0.144; mu2 0.44; I0 0.147; }
     }
     oneSpeciesCoeffs { species rock; }  // mixture oneSpecies: which grain
-    nonLocalCoeffs   { lambda 0.4; }    // rheology nonLocal: Eq. 9
-                                     // (optional nCorr 1: fluidity
-                                     // updates per viscosity update)
+    nonLocalCoeffs   { lambda 0.4; }    // <rheology>Coeffs: read by the
+                                     // selected rheology model itself
+                                     // (nonLocalFluidity.H)
 
     // Optional (defaults shown): regularisation of the viscous forms
     // (granularCore/granularViscosity.H) and the viscosity cap
@@ -46,8 +47,9 @@ Description
     }
     // Optional (default interpolated): the solver's face viscosity of the
     // granular phase, interpolated from the cells (fvSchemes
-    // interpolate(nu1)) or faceRheology, the local law evaluated on the
-    // faces with the face strain rate (rheology local only; localMuI.H)
+    // interpolate(nu1)) or faceRheology, the rheology evaluated on the
+    // faces with the face strain rate (where the selected rheology model
+    // has a face form: local, localMuI.H)
     faceViscosity interpolated;
     // Optional (defaults shown): names of the fields the models use
     fields
@@ -77,9 +79,17 @@ Description
 
     A one-species scene needs only its own species and contact law
     (rock: species.rock and muI.rockRock; ice: species.ice and muI.iceIce).
-    Every value is checked (mu1 < mu2, I0 > 0, d, rho > 0, 0 < phi <= 1,
-    lambda > 0); a wrong or missing entry is a FatalIOError that names the
-    key and the file.
+    Every value is checked (mu1 < mu2, I0 > 0, d, rho > 0, 0 < phi <= 1);
+    a wrong, missing or unknown entry is a FatalIOError that names the key
+    and the file (an unknown key also the nearest valid one). The
+    rheology's and the segregation model's <type>Coeffs belong to those
+    models: each reads and checks its own in its read().
+
+    One object per mesh database: granularProperties::New(db) reads
+    constant/granularProperties once, registers it, and re-parses it when
+    the file changes (runTimeModifiable); the solver, the viscosity model
+    and the segregation model share it. revision() counts the parses, so
+    that a model knows when to re-read its coefficients.
 
 SourceFiles
     granularProperties.C
@@ -100,29 +110,26 @@ SourceFiles
 namespace Foam
 {
 
+class objectRegistry;
+
 class granularProperties
 {
 public:
 
-    //- none: no granular rheology; the first phase of transportProperties
-    //  keeps its own viscosity model (verification cases of the flow
-    //  solver, e.g. a Newtonian dam break)
-    enum class rheologyType { local, nonLocal, none };
     enum class mixtureType { oneSpecies, contactProbability, concentrationWeighted };
 
-    static const Enum<rheologyType> rheologyTypeNames;
     static const Enum<mixtureType> mixtureTypeNames;
 
 private:
 
-    rheologyType rheology_;
+    //- The dictionary as last parsed (the models' <type>Coeffs live here)
+    dictionary dict_;
+    label revision_;
+    word rheology_;
     mixtureType mixture_;
     word segregation_;
-    dictionary segregationCoeffs_;
     word oneSpeciesName_;
     scalar phi_;
-    scalar lambda_;
-    label nonLocalCorr_;
     std::unique_ptr<granularCore::mixtureRheology> mixtureRheology_;
     granularCore::regularisation regularisation_;
     scalar nuMax_;
@@ -138,12 +145,36 @@ public:
     //- Read from the dictionary (its name is the file used in errors)
     explicit granularProperties(const dictionary& dict);
 
+    virtual ~granularProperties() = default;
+
+    //- The scene of the mesh database db: constant/granularProperties,
+    //  read and registered on the first call (MUST_READ_IF_MODIFIED)
+    static const granularProperties& New(const objectRegistry& db);
+
     //- Re-read everything; FatalIOError on bad input
     void read(const dictionary& dict);
 
-    rheologyType rheology() const noexcept { return rheology_; }
+    //- Number of parses so far (a model re-reads its coefficients when
+    //  this has changed)
+    label revision() const noexcept { return revision_; }
+
+    //- The dictionary as parsed
+    const dictionary& dict() const noexcept { return dict_; }
+
+    //- The subdictionary <model>Coeffs (empty, named so for error
+    //  messages, when absent)
+    dictionary coeffsDict(const word& model) const
+    {
+        return dict_.subOrEmptyDict(model + "Coeffs");
+    }
+
+    //- Name of the selected rheology model (a granularRheologyModel
+    //  type, or none: no granular rheology, the first phase of
+    //  transportProperties keeps its own viscosity model, as in the
+    //  verification cases of the flow solver)
+    const word& rheology() const noexcept { return rheology_; }
+    bool hasRheology() const noexcept { return rheology_ != "none"; }
     mixtureType mixture() const noexcept { return mixture_; }
-    bool nonLocal() const noexcept { return rheology_ == rheologyType::nonLocal; }
     //- Two species with a C_i field (contactProbability or
     //  concentrationWeighted)
     bool isMixture() const noexcept
@@ -156,9 +187,9 @@ public:
 
     //- Coefficients of the segregation model (<segregation>Coeffs; empty
     //  when absent)
-    const dictionary& segregationCoeffs() const noexcept
+    dictionary segregationCoeffs() const
     {
-        return segregationCoeffs_;
+        return coeffsDict(segregation_);
     }
 
     //- "rock" or "ice" for a one-species scene
@@ -171,13 +202,6 @@ public:
     }
 
     scalar phi() const noexcept { return phi_; }
-
-    //- NGF amplitude lambda (0 for the local rheology)
-    scalar lambda() const noexcept { return lambda_; }
-
-    //- Linearised fluidity updates per viscosity update (nonLocalCoeffs
-    //  nCorr, default 1)
-    label nonLocalCorrectors() const noexcept { return nonLocalCorr_; }
 
     //- The mixture (a one-species scene is a mixture of one grain)
     const granularCore::mixtureRheology& mixtureRheology() const
@@ -214,7 +238,8 @@ public:
     scalar viscosityAlpha() const noexcept { return viscosityAlpha_; }
 
     //- faceViscosity faceRheology: the solver's face viscosity from the
-    //  rheology at the faces (local only), not interpolated from the cells
+    //  rheology at the faces, not interpolated from the cells (the
+    //  viscosity model checks that the rheology has a face form)
     bool faceRheology() const noexcept { return faceRheology_; }
 
     //- Field names
@@ -235,6 +260,17 @@ auto checkedInput(const dictionary& dict, Function&& f) -> decltype(f());
 
 //- The subdictionary reached by the dotted path in key as far as it exists
 const dictionary& dictionaryOfKey(const dictionary& dict, const std::string& key);
+
+//- FatalIOError for an entry of dict that is not one of known (naming it,
+//  the file and the nearest known key); with anyCoeffs, <model>Coeffs
+//  subdictionaries are also accepted. A misspelt key would otherwise be
+//  ignored and its default used.
+void checkKeys
+(
+    const dictionary& dict,
+    std::initializer_list<const char*> known,
+    const bool anyCoeffs = false
+);
 
 } // End namespace Foam
 

@@ -124,7 +124,7 @@ Foam::granularRheologyModel::faceViscosity() const
 {
     FatalErrorInFunction
         << "faceViscosity faceRheology is not available for rheology "
-        << granularProperties::rheologyTypeNames[props_.rheology()] << nl
+        << props_.rheology() << nl
         << exit(FatalError);
     return tmp<surfaceScalarField>(nullptr);
 }

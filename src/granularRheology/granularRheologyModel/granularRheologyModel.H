@@ -7,8 +7,10 @@ Class
 Description
     Abstract base of the granular rheologies that give the kinematic
     viscosity of the granular phase, run-time selected by the entry
-    rheology of constant/granularProperties (local | nonLocal). The
-    viscosity model viscosityModels::granular owns one and calls correct().
+    rheology of constant/granularProperties (local | nonLocal, or any
+    model added to the table: a new rheology is a new class). Each reads
+    its own <type>Coeffs of granularProperties in read(). The viscosity
+    model viscosityModels::granular owns one and calls correct().
 
     Conventions, shared by all rheologies (granularCore/granularViscosity.H):
       - shear rate: gammaDot = viscosityModel::strainRate()
@@ -113,7 +115,7 @@ public:
         const scalar rhoPhase
     );
 
-    //- Select by props.rheology(): "local" or "nonLocal"
+    //- Select by props.rheology() from the run-time selection table
     static autoPtr<granularRheologyModel> New
     (
         const granularProperties& props,
@@ -128,11 +130,19 @@ public:
     //- Update the kinematic viscosity nu (cells and boundary faces)
     virtual void correct(volScalarField& nu) = 0;
 
+    //- Whether faceViscosity() is available (granularProperties
+    //  faceViscosity faceRheology needs it)
+    virtual bool hasFaceViscosity() const
+    {
+        return false;
+    }
+
     //- The kinematic viscosity of the faces from the rheology at the faces
     //  (faceViscosity faceRheology); FatalError where not available
     virtual tmp<surfaceScalarField> faceViscosity() const;
 
-    //- The scene's description was re-read
+    //- Re-read the model's coefficients (<type>Coeffs) after the scene's
+    //  description was re-read
     virtual void read();
 };
 

@@ -8,12 +8,9 @@ Foam::autoPtr<Foam::granularRheologyModel> Foam::granularRheologyModel::New
     const scalar rhoPhase
 )
 {
-    const word modelType
-    (
-        granularProperties::rheologyTypeNames[props.rheology()]
-    );
+    const word& modelType = props.rheology();
 
-    if (props.rheology() == granularProperties::rheologyType::none)
+    if (!props.hasRheology())
     {
         FatalErrorInFunction
             << "rheology none in constant/granularProperties" << nl
@@ -27,11 +24,13 @@ Foam::autoPtr<Foam::granularRheologyModel> Foam::granularRheologyModel::New
 
     if (!cstrIter.found())
     {
-        FatalErrorInFunction
-            << "Unknown granular rheology " << modelType << nl
+        FatalIOErrorInFunction(props.dict())
+            << "Unknown granular rheology " << modelType
+            << " (entry rheology of " << props.dict().name() << ")" << nl
             << "Valid rheologies: "
             << dictionaryConstructorTablePtr_->sortedToc()
-            << exit(FatalError);
+            << " and none" << nl
+            << exit(FatalIOError);
     }
 
     return autoPtr<granularRheologyModel>(cstrIter()(props, owner, U, rhoPhase));

@@ -4,7 +4,7 @@
 #include "fvcGrad.H"
 #include "fvcSnGrad.H"
 #include "uniformDimensionedFields.H"
-#include "IOdictionary.H"
+#include "granularProperties.H"
 #include "Time.H"
 #include "PstreamReduceOps.H"
 
@@ -16,35 +16,6 @@ namespace segregationModels
     addToRunTimeSelectionTable(segregationModel, sizeDensity, dictionary);
 }
 }
-
-
-namespace
-{
-
-//- Species d and rho from constant/granularProperties (registered by the
-//  solver, or read here)
-Foam::dictionary granularDict(const Foam::fvMesh& mesh)
-{
-    using namespace Foam;
-    if (mesh.foundObject<IOdictionary>("granularProperties"))
-    {
-        return mesh.lookupObject<IOdictionary>("granularProperties");
-    }
-    return IOdictionary
-    (
-        IOobject
-        (
-            "granularProperties",
-            mesh.time().constant(),
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE,
-            false
-        )
-    );
-}
-
-} // End anonymous namespace
 
 
 void Foam::segregationModels::sizeDensity::readCoeffs(const dictionary& coeffs)
@@ -160,23 +131,11 @@ void Foam::segregationModels::sizeDensity::readCoeffs(const dictionary& coeffs)
     }
     up_ /= mag(up_);
 
-    const dictionary props(granularDict(mesh));
-    const dictionary& sp = props.subDict("species");
-    rock_.d = sp.subDict("rock").get<scalar>("d");
-    rock_.rho = sp.subDict("rock").get<scalar>("rho");
-    ice_.d = sp.subDict("ice").get<scalar>("d");
-    ice_.rho = sp.subDict("ice").get<scalar>("rho");
-    try
-    {
-        rock_.validate("species.rock");
-        ice_.validate("species.ice");
-    }
-    catch (const granularCore::inputError& e)
-    {
-        FatalIOErrorInFunction(sp)
-            << "Bad " << e.key().c_str() << " in " << props.name() << ": "
-            << e.what() << nl << exit(FatalIOError);
-    }
+    // Species d and rho of the scene (checked where it is parsed)
+    const granularCore::mixtureRheology& m =
+        granularProperties::New(mesh).mixtureRheology();
+    rock_ = m.rock();
+    ice_ = m.ice();
 }
 
 

@@ -78,7 +78,16 @@ Foam::granularRheologyModels::localMuI::localMuI
 )
 :
     granularRheologyModel(props, owner, U, rhoPhase)
-{}
+{
+    read();
+}
+
+
+void Foam::granularRheologyModels::localMuI::read()
+{
+    granularRheologyModel::read();
+    checkKeys(props_.coeffsDict(typeName), {});
+}
 
 
 void Foam::granularRheologyModels::localMuI::correct(volScalarField& nu)

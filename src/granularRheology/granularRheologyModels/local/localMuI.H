@@ -68,6 +68,14 @@ public:
 
     virtual ~localMuI() = default;
 
+    //- No coefficients: an entry in localCoeffs is a FatalIOError
+    virtual void read();
+
+    virtual bool hasFaceViscosity() const
+    {
+        return true;
+    }
+
     virtual void correct(volScalarField& nu);
 
     //- The kinematic viscosity of the faces from Eq. 1 at the faces

@@ -41,7 +41,7 @@ Foam::granularRheologyModels::nonLocalFluidity::nonLocalFluidity
         ),
         U.mesh()
     ),
-    nCorr_(1)
+    coeffs_{0, 1}
 {
     read();
     if (G_.dimensions() != dimless/dimTime)
@@ -64,10 +64,25 @@ Foam::granularRheologyModels::nonLocalFluidity::nonLocalFluidity
 }
 
 
+Foam::granularRheologyModels::nonLocalFluidity::coefficients
+Foam::granularRheologyModels::nonLocalFluidity::readCoeffs
+(
+    const dictionary& coeffs
+)
+{
+    checkKeys(coeffs, {"lambda", "nCorr"});
+    return coefficients
+    {
+        coeffs.getCheck<scalar>("lambda", scalarMinMax::ge(VSMALL)),
+        coeffs.getCheckOrDefault<label>("nCorr", 1, labelMinMax::ge(1))
+    };
+}
+
+
 void Foam::granularRheologyModels::nonLocalFluidity::read()
 {
     granularRheologyModel::read();
-    nCorr_ = props_.nonLocalCorrectors();
+    coeffs_ = readCoeffs(props_.coeffsDict(typeName));
 }
 
 
@@ -79,7 +94,7 @@ void Foam::granularRheologyModels::nonLocalFluidity::update
 {
     const granularCore::mixtureRheology& m = props_.mixtureRheology();
     const granularCore::regularisation& reg = props_.regularisation();
-    const scalar lambda = props_.lambda();
+    const scalar lambda = coeffs_.lambda;
     const scalar rhoNuMax = rhoPhase_*props_.nuMax();
 
     // Phase fraction (1 where the solver has none)
@@ -210,7 +225,7 @@ void Foam::granularRheologyModels::nonLocalFluidity::correct(volScalarField& nu)
     const volScalarField& gammaDot = tgammaDot();
     const volScalarField& P = tP();
 
-    for (label corr = 0; corr < nCorr_; ++corr)
+    for (label corr = 0; corr < coeffs_.nCorr; ++corr)
     {
         update(gammaDot, P);
     }

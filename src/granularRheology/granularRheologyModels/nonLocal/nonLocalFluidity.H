@@ -54,9 +54,11 @@ Description
     interpolation (fvSchemes: interpolate(nu1) harmonic) is the face mean
     of the fluidity and is recommended.
 
-    Input: nonLocalCoeffs { lambda 0.4; nCorr 1; } (nCorr: linearised
-    updates per call, default 1); the solver entry for the field G in
-    fvSolution. Conventions: granularRheologyModel.H.
+    Input: nonLocalCoeffs { lambda 0.4; nCorr 1; } of granularProperties,
+    read by read() (readCoeffs, which the 1D column input shares: one
+    parser of these keys; nCorr: linearised updates per call, default 1);
+    the solver entry for the field G in fvSolution. Conventions:
+    granularRheologyModel.H.
 
 SourceFiles
     nonLocalFluidity.C
@@ -77,11 +79,24 @@ class nonLocalFluidity
 :
     public granularRheologyModel
 {
+public:
+
+    //- The entries of nonLocalCoeffs
+    struct coefficients
+    {
+        //- NGF amplitude of Eq. 9
+        scalar lambda;
+
+        //- Linearised updates per correct()
+        label nCorr;
+    };
+
+private:
+
     //- The fluidity field [1/s]
     volScalarField G_;
 
-    //- Linearised updates per correct()
-    label nCorr_;
+    coefficients coeffs_;
 
     //- One linearised update of G from the current state
     void update(const volScalarField& gammaDot, const volScalarField& P);
@@ -100,6 +115,10 @@ public:
     );
 
     virtual ~nonLocalFluidity() = default;
+
+    //- Read and check nonLocalCoeffs (lambda > 0 required, nCorr >= 1
+    //  default 1; an unknown key is a FatalIOError)
+    static coefficients readCoeffs(const dictionary& coeffs);
 
     //- The fluidity field
     const volScalarField& G() const noexcept { return G_; }

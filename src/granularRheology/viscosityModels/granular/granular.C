@@ -13,30 +13,6 @@ namespace viscosityModels
 }
 
 
-// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
-
-const Foam::IOdictionary& Foam::granularPropertiesDict(const objectRegistry& db)
-{
-    const word name("granularProperties");
-    if (!db.foundObject<IOdictionary>(name))
-    {
-        IOdictionary* dictPtr = new IOdictionary
-        (
-            IOobject
-            (
-                name,
-                db.time().constant(),
-                db,
-                IOobject::MUST_READ_IF_MODIFIED,
-                IOobject::NO_WRITE
-            )
-        );
-        dictPtr->store();
-    }
-    return db.lookupObject<IOdictionary>(name);
-}
-
-
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 Foam::scalar Foam::viscosityModels::granular::readRho
@@ -70,6 +46,31 @@ Foam::scalar Foam::viscosityModels::granular::readRho
 }
 
 
+void Foam::viscosityModels::granular::updateModel()
+{
+    if (!model_.valid() || model_->type() != props_.rheology())
+    {
+        model_ = granularRheologyModel::New(props_, *this, U_, rhoPhase_);
+    }
+    else
+    {
+        model_->read();
+    }
+    revision_ = props_.revision();
+
+    if (props_.faceRheology() && !model_->hasFaceViscosity())
+    {
+        FatalIOErrorInFunction(props_.dict())
+            << "Invalid entry faceViscosity faceRheology in "
+            << props_.dict().name() << nl
+            << "    rheology " << props_.rheology() << " has no face form"
+            << " (nonLocal: the NGF face viscosity is the face mean of the"
+            << " fluidity, fvSchemes interpolate(nu1) harmonic)" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::viscosityModels::granular::granular
@@ -81,7 +82,8 @@ Foam::viscosityModels::granular::granular
 )
 :
     viscosityModel(name, viscosityProperties, U, phi),
-    props_(granularPropertiesDict(U.db())),
+    props_(granularProperties::New(U.db())),
+    revision_(-1),
     rhoPhase_(readRho(viscosityProperties)),
     nu_
     (
@@ -96,8 +98,9 @@ Foam::viscosityModels::granular::granular
         U.mesh(),
         dimensionedScalar(dimViscosity, Zero)
     ),
-    model_(granularRheologyModel::New(props_, *this, U, rhoPhase_))
+    model_(nullptr)
 {
+    updateModel();
     model_->correct(nu_);
 }
 
@@ -110,19 +113,7 @@ bool Foam::viscosityModels::granular::read
 )
 {
     viscosityModel::read(viscosityProperties);
-
-    const IOdictionary& dict = granularPropertiesDict(U_.db());
-    const granularProperties::rheologyType old = props_.rheology();
-    props_.read(dict);
     rhoPhase_ = readRho(viscosityProperties);
-
-    if (props_.rheology() != old)
-    {
-        model_ = granularRheologyModel::New(props_, *this, U_, rhoPhase_);
-    }
-    else
-    {
-        model_->read();
-    }
+    updateModel();
     return true;
 }

@@ -29,8 +29,11 @@ Description
     sqrt(2)|symm(grad U)| = du/dz in simple shear, P = max(p, 0) from the
     solver's p): granularRheologyModel.H.
 
-    read() re-reads the phase entry and constant/granularProperties; a
-    change of rheology builds the newly selected model.
+    The scene's description is the mesh database's one granularProperties
+    object (granularProperties::New), re-parsed when its file changes;
+    correct() then has the rheology model re-read its <type>Coeffs, or
+    builds the newly selected model when the entry rheology changed.
+    read() re-reads the phase entry rho.
 
     Loaded into any incompressible solver with a transportModel, e.g.
     Debian's interFoam: libs ("libgranularRheology.so"); in controlDict.
@@ -52,10 +55,6 @@ SourceFiles
 namespace Foam
 {
 
-//- constant/granularProperties of the mesh's database: the registered
-//  dictionary, or read and registered (MUST_READ_IF_MODIFIED)
-const IOdictionary& granularPropertiesDict(const objectRegistry& db);
-
 namespace viscosityModels
 {
 
@@ -63,8 +62,11 @@ class granular
 :
     public viscosityModel
 {
-    //- The scene's description, parsed
-    granularProperties props_;
+    //- The scene's description (shared: granularProperties::New)
+    const granularProperties& props_;
+
+    //- The revision of props_ the rheology model last read
+    label revision_;
 
     //- Bulk density of the phase (entry rho of the phase)
     scalar rhoPhase_;
@@ -77,6 +79,10 @@ class granular
 
     //- Read and check the phase entry rho
     scalar readRho(const dictionary& viscosityProperties) const;
+
+    //- The rheology model of props_: selected anew when the type changed,
+    //  else told to re-read its coefficients; checks faceViscosity
+    void updateModel();
 
 public:
 
@@ -113,8 +119,14 @@ public:
         return nu_.boundaryField()[patchi];
     }
 
+    //- Update nu (the model first re-reads its coefficients when
+    //  constant/granularProperties was re-read)
     virtual void correct()
     {
+        if (props_.revision() != revision_)
+        {
+            updateModel();
+        }
         model_->correct(nu_);
     }
 
