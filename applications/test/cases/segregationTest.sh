@@ -151,7 +151,10 @@ gammaDot 10; Cbar 0.5; amplitude 0.35; z0 0.05; width 0.02;
 FCEOF
     cat > "$d/constant/granularProperties" <<GPEOF
 $head granularProperties; }
+rheology local; mixture contactProbability;
 species { rock { d 0.005; rho 2500; } ice { d 0.00714; rho 1000; } }
+muI { rockRock { mu1 0.38; mu2 0.74; I0 0.412; } iceIce { mu1 0.144; mu2 0.44; I0 0.147; }
+      rockIce { mu1 0.144; mu2 0.44; I0 0.147; } }
 segregation sizeDensity;
 sizeDensityCoeffs { direction (0 0 1); scheme $2; kappaRho 0.3; frictionFactor 0.5; }
 GPEOF

@@ -36,6 +36,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "granularProperties.H"
 #include "segregationModel.H"
 #include "segregationVelocity.H"
 #include "sizeDensity.H"
@@ -82,17 +83,8 @@ int main(int argc, char *argv[])
             << checkDict.objectPath() << nl << exit(FatalIOError);
     }
 
-    IOdictionary props
-    (
-        IOobject
-        (
-            "granularProperties",
-            runTime.constant(),
-            mesh,
-            IOobject::MUST_READ,
-            IOobject::NO_WRITE
-        )
-    );
+    // The scene's one parse, which sizeDensity also finds in the registry
+    const dictionary& props = granularProperties::New(mesh).dict();
 
     auto Cof = [&](scalar z) { return Cbar + amp*std::tanh((z - z0)/width); };
     auto dCof = [&](scalar z)
@@ -153,7 +145,7 @@ int main(int argc, char *argv[])
     if (!sd)
     {
         FatalIOErrorInFunction(props)
-            << "segregation " << type << " in " << props.objectPath()
+            << "segregation " << type << " in " << props.name()
             << ": sizeDensityFluxCheck checks segregation sizeDensity" << nl
             << exit(FatalIOError);
     }
