@@ -14,7 +14,7 @@ fidelity, measured on this machine:
   time from the reference data's metadata).
 
 Error: Theil's T and RMSLE against the DEM (over the flowing layers,
-validation/profiles/demValidation.py) and against the finest continuum
+validation/rockice/metrics.py) and against the finest continuum
 solution (the same model and mesh at N = 10^4). Time: ngfColumn's
 in-process solve (median of repeats, -benchmark) and the whole process
 (median of repeated runs, OpenFOAM start-up included). Outputs README.md
@@ -36,10 +36,9 @@ import tempfile
 import time
 
 import numpy as np
+from rockice import dem, metrics, modelcases, study
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "profiles"))
-import demValidation as dv  # noqa: E402
 
 N_FULL = [10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000]
 N_CI = [10, 100, 1000]
@@ -54,7 +53,7 @@ def repeats_for(N, ci):
 
 
 def study_case(case, fits, cset, Ns, tmp, ci, proc_repeats):
-    laws, notes = dv.coefficient_set(case, cset, fits)
+    laws, notes = dem.coefficient_set(case, cset, fits)
     models = (["cw-local"] if case.species == "mixture" else []) + ["local", "NGF"]
     rows = []
     for model in models:
@@ -63,20 +62,20 @@ def study_case(case, fits, cset, Ns, tmp, ci, proc_repeats):
             runs = []
             for N in sorted(Ns, reverse=True):      # finest first: the reference of the rest
                 d = os.path.join(tmp, f"{case.name}_{model}_{mesh}_{N}")
-                dv.write_case(d, case, laws, model, "phi0.6", N=N, mesh=mesh)
-                r = dv.run_ngf(d, repeats=repeats_for(N, ci), process_repeats=proc_repeats)
+                modelcases.write_case(d, case, laws, model, "phi0.6", N=N, mesh=mesh)
+                r = modelcases.run_ngf(d, repeats=repeats_for(N, ci), process_repeats=proc_repeats)
                 if r["status"] == "error":
                     raise RuntimeError(f"ngfColumn failed on {d}:\n{r['message']}")
                 row = {"case": case.name, "solver": "ngfColumn", "model": model, "mesh": mesh, "N": N,
                        "set": cset, "status": r["status"], "solve_s": r["solve_s"],
                        "process_s": r["process_s"], "repeats": repeats_for(N, ci)}
                 if "profile" in r:
-                    up = dv.slab_average(case, r["profile"]["z"], r["profile"]["u"])
+                    up = metrics.slab_average(case, r["profile"]["z"], r["profile"]["u"])
                     row["u_pred"] = up
-                    row.update({k: v for k, v in dv.metrics(case.u_layers, up).items()})
+                    row.update({k: v for k, v in metrics.rmsle_theil(case.u_layers, up).items()})
                     if fine is None:
                         fine = up
-                    fm = dv.metrics(fine, up)
+                    fm = metrics.rmsle_theil(fine, up)
                     row["T_fine"], row["RMSLE_fine"] = fm["T"], fm["RMSLE"]
                     row["maxrel_fine"] = float(np.max(np.abs(up - fine))/np.max(np.abs(fine))) \
                         if np.max(np.abs(fine)) > 0 else float("nan")
@@ -114,9 +113,9 @@ def study_chute2D(case, fits, cset, tmp, cells, ngf_rows, short_end=10.0, models
     largest N (surface-graded; T_fine), and rockIceFoam's own finest bounded
     run of this sweep (30 s; T_fine2D; a broken run, see bounded(), is never
     the reference). The local models run with face rheology and the SIMPLEC
-    coupling (demValidation.run_chute2D), which keeps them bounded on fine
+    coupling (rockice.modelcases.run_chute2D), which keeps them bounded on fine
     meshes."""
-    laws, _ = dv.coefficient_set(case, cset, fits)
+    laws, _ = dem.coefficient_set(case, cset, fits)
     rows = []
     for model in models:
         if model == "cw-local" and case.species != "mixture":
@@ -126,12 +125,12 @@ def study_chute2D(case, fits, cset, tmp, cells, ngf_rows, short_end=10.0, models
         ref = [r for r in ngf_rows if r["model"] == model and r["mesh"] == "surfaceGraded" and "u_pred" in r]
         fine = max(ref, key=lambda r: r["N"])["u_pred"] if ref else None
         for n, end in settings:
-            res, why = dv.run_chute2D(case, laws, model, tmp, cells=n, end_time=end)
+            res, why = modelcases.run_chute2D(case, laws, model, tmp, cells=n, end_time=end)
             if res is None:
                 return [], why
             if res["status"] == "error":
                 raise RuntimeError(f"chute2D failed on {case.name}:\n{res['message']}")
-            up = dv.slab_average(case, res["profile"]["z"], res["profile"]["u"])
+            up = metrics.slab_average(case, res["profile"]["z"], res["profile"]["u"])
             if fine is None:
                 fine = up
             row = {"case": case.name, "solver": "rockIceFoam", "model": f"{model} chute2D",
@@ -140,8 +139,8 @@ def study_chute2D(case, fits, cset, tmp, cells, ngf_rows, short_end=10.0, models
                    "steady_change": res["steady_change"], "steps": res["steps"], "u_pred": up,
                    "alpha_min": res["alpha_range"][0], "alpha_max": res["alpha_range"][1]}
             row["bounded"] = bounded(row)
-            row.update(dv.metrics(case.u_layers, up))
-            fm = dv.metrics(fine, up)
+            row.update(metrics.rmsle_theil(case.u_layers, up))
+            fm = metrics.rmsle_theil(fine, up)
             row["T_fine"], row["RMSLE_fine"] = fm["T"], fm["RMSLE"]
             runs.append(row)
             print(f"    {row['model']:13s} {row['mesh']:13s} cells {n:4d}: T {row['T']:.4f} "
@@ -153,7 +152,7 @@ def study_chute2D(case, fits, cset, tmp, cells, ngf_rows, short_end=10.0, models
         f2 = max(ok, key=lambda r: r["N"]) if ok else None
         for r in runs:
             r["finest2D_cells"] = f2["N"] if f2 else None
-            m = dv.metrics(f2["u_pred"], r["u_pred"]) if f2 else {"T": float("nan"), "RMSLE": float("nan")}
+            m = metrics.rmsle_theil(f2["u_pred"], r["u_pred"]) if f2 else {"T": float("nan"), "RMSLE": float("nan")}
             r["T_fine2D"], r["RMSLE_fine2D"] = m["T"], m["RMSLE"]
         rows += sorted(runs, key=lambda r: (r["mesh"], r["N"]))
     return rows, ""
@@ -166,7 +165,7 @@ def pooled(rows, cases, model, mesh, N, sel, key="u_pred", ref=None):
         return None
     u = np.concatenate([cases[r["case"]].u_layers for r in rr])
     up = np.concatenate([r[key] for r in rr])
-    m = dv.metrics(u, up)
+    m = metrics.rmsle_theil(u, up)
     m["max_T"] = max(r["T"] for r in rr)
     m["max_T_fine"] = max(r["T_fine"] for r in rr)
     m["cases"] = len(rr)
@@ -285,7 +284,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--ci", action="store_true")
     ap.add_argument("--out", default=HERE)
-    ap.add_argument("--data", default=dv.DEM_DATA)
+    ap.add_argument("--data", default=dem.DEM_DATA)
     ap.add_argument("--cases", default="*", help="case names: comma-separated globs")
     ap.add_argument("--set", default="own", choices=("own", "table1"), help="coefficient set (default own)")
     ap.add_argument("--proc-repeats", type=int, default=None, help="whole-process repeats (default 3; ci 0)")
@@ -307,10 +306,10 @@ def main():
     if any(m not in ("NGF", "local", "cw-local") for m in chute_models):
         sys.exit(f"--chute2D-models: NGF, local and/or cw-local, got {args.chute2D_models}")
     t0 = time.perf_counter()
-    mach = dv.machine()
-    allc = dv.load_cases(args.data)
-    fits = dv.own_fits(allc)
-    cl = [c for c in dv.load_cases(args.data, args.cases) if c.flowing]
+    mach = study.machine()
+    allc = dem.load_cases(args.data)
+    fits = dem.own_fits(allc)
+    cl = [c for c in dem.load_cases(args.data, args.cases) if c.flowing]
     if not cl:
         sys.exit(f"no flowing DEM case in {args.data}")
     cases = {c.name: c for c in cl}
@@ -327,14 +326,14 @@ def main():
                     print(f"    {r['model']:8s} {r['mesh']:13s} N {r['N']:6d}: T {r['T']:.4f} "
                           f"T_fine {r['T_fine']:.2e} solve {r['solve_s']*1e6:9.1f} us", flush=True)
             rows += rr
-            if args.chute2D and dv.chute2D_available()[0]:
+            if args.chute2D and modelcases.chute2D_available()[0]:
                 cc, _ = study_chute2D(c, fits, args.set, tmp,
                                       CHUTE_SWEEP if args.chute2D_sweep else CHUTE_CELLS, rr,
                                       models=chute_models)
                 rows += cc
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    chute = dv.chute2D_available()
+    chute = modelcases.chute2D_available()
     Nsets = {}
     for r in rows:
         Nsets.setdefault((r["model"], r["mesh"]), set()).add(r["N"])
@@ -545,7 +544,7 @@ def main():
                         for k, v in ch.items()}}
     json.dump(res, open(os.path.join(args.out, "results.json"), "w"), indent=1,
               default=lambda o: o.tolist() if isinstance(o, np.ndarray) else float(o))
-    print(f"wrote {os.path.join(dv.rel(args.out), 'README.md')} ({time.perf_counter() - t0:.1f} s)")
+    print(f"wrote {os.path.join(dem.rel(args.out), 'README.md')} ({time.perf_counter() - t0:.1f} s)")
 
 
 if __name__ == "__main__":

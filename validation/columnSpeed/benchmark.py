@@ -26,23 +26,17 @@ import re
 import shutil
 import statistics
 import subprocess
-import sys
 import tempfile
 import time
 import warnings
 
 import numpy as np
-
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from solveBvp import Column  # noqa: E402
+from rockice.reference import ICE_ICE, ROCK_ROCK, Column
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 TUTORIAL = os.path.join(ROOT, "tutorials", "ngfColumn", "segregatedCreep")
 # copies a case as committed, without what a user's run left in it
 COPY_CASE = os.path.join(ROOT, "applications", "utilities", "scripts", "rockIceCopyCase")
-
-ROCK_ROCK = (0.38, 0.74, 0.412)   # Table 1, gravity-driven, mu_con 0.6
-ICE_ICE = (0.144, 0.44, 0.147)    # mu_con 0.01
 
 CASES = {
     # name: (foamDictionary edits, Column arguments)

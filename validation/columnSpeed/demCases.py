@@ -7,7 +7,7 @@ max error in u against the reference; the speed ratio at matched accuracy),
 on
 
 - every flowing DEM reference case in validation/dem/data, with the DEM's
-  own C_i(z) table, theta, species and H (validation/profiles/demValidation.py
+  own C_i(z) table, theta, species and H (validation/rockice/modelcases.py
   writes the ngfColumn case; the own coefficient set, phi = 0.6, uniform mesh);
 - sharp concentration profiles where solve_bvp struggles: a one-slab
   transition (the synthetic segregated creeping layer of the validation
@@ -27,17 +27,15 @@ import argparse
 import json
 import os
 import shutil
-import sys
 import tempfile
 
 import numpy as np
 
+import benchmark as bm
+from rockice import dem, metrics, modelcases
+from rockice.reference import Column
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "profiles"))
-import benchmark as bm  # noqa: E402
-import demValidation as dv  # noqa: E402
-from solveBvp import Column  # noqa: E402
 
 
 class _Synthetic:
@@ -75,7 +73,7 @@ def synthetic_cases():
 def column_for(case, laws):
     zt, ct = case.table("C_i")
     kw = dict(theta_deg=case.theta, H=case.H, rock=(case.d_r, case.rho_r), ice=(case.d_i, case.rho_i),
-              laws=laws, lam=dv.LAMBDA, phi=dv.PHI_PAPER, g=case.g)
+              laws=laws, lam=modelcases.LAMBDA, phi=modelcases.PHI_PAPER, g=case.g)
     if case.species == "mixture":
         kw["table"] = (zt*case.H, ct)
     else:
@@ -91,9 +89,9 @@ def main():
     args = ap.parse_args()
     rep400, rep4000, runs, bvp_rep = (20000, 2000, 30, 5) if not args.quick else (500, 50, 3, 1)
     tols = [1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
-    allc = dv.load_cases()
-    fits = dv.own_fits(allc)
-    cases = [c for c in dv.load_cases(pattern=args.cases) if c.flowing]
+    allc = dem.load_cases()
+    fits = dem.own_fits(allc)
+    cases = [c for c in dem.load_cases(pattern=args.cases) if c.flowing]
     if not args.no_synthetic:
         cases += synthetic_cases()
     results = {"machine": bm.machine(), "cases": {}}
@@ -103,8 +101,8 @@ def main():
     try:
         for c in cases:
             print(f"case {c.name}: {c.describe()}", flush=True)
-            laws, notes = dv.coefficient_set(c, "table1" if isinstance(c, _Synthetic) else "own", fits)
-            case = dv.write_case(os.path.join(tmp, c.name), c, laws, "NGF", "phi0.6", N=400, mesh="uniform")
+            laws, notes = dem.coefficient_set(c, "table1" if isinstance(c, _Synthetic) else "own", fits)
+            case = modelcases.write_case(os.path.join(tmp, c.name), c, laws, "NGF", "phi0.6", N=400, mesh="uniform")
             bm.sh(["ngfColumn", "-case", case, "-nCells", "32000", "-quiet"])
             zref, uref = bm.read_profile(case)
             r = {"reference": "ngfColumn N = 32000", "describe": c.describe(), "ngfColumn": {},
@@ -118,7 +116,7 @@ def main():
                 t_proc = bm.ngf_process(case, N, runs)
                 v = {"error": e, "solve_s": t_in, "process_s": t_proc, "repeats": rep}
                 if c.flowing:
-                    v["T_dem"] = dv.metrics(c.u_layers, dv.slab_average(c, z, u))["T"]
+                    v["T_dem"] = metrics.rmsle_theil(c.u_layers, metrics.slab_average(c, z, u))["T"]
                 r["ngfColumn"][N] = v
                 print(f"    ngfColumn N {N}: solve {t_in*1e6:.1f} us, process "
                       f"{t_proc*1e3 if t_proc else float('nan'):.1f} ms, error {e:.2e}", flush=True)
@@ -130,17 +128,17 @@ def main():
             if c.flowing:
                 # matched in what the validation needs: T against the DEM within
                 # 1e-3 of the converged T (ngfColumn N = 32000)
-                T_ref = dv.metrics(c.u_layers, dv.slab_average(c, zref, uref))["T"]
+                T_ref = metrics.rmsle_theil(c.u_layers, metrics.slab_average(c, zref, uref))["T"]
                 zz = np.linspace(0, c.H, 4001)
                 for b in r["solve_bvp"]:
                     sol = col.solve(b["tol"])
-                    b["T_dem"] = dv.metrics(c.u_layers, dv.slab_average(c, zz, sol.sol(zz)[2]))["T"]
+                    b["T_dem"] = metrics.rmsle_theil(c.u_layers, metrics.slab_average(c, zz, sol.sol(zz)[2]))["T"]
                 coarse = {}
                 for N in (10, 20, 50, 100, 200, 400):
                     bm.sh(["ngfColumn", "-case", case, "-nCells", str(N), "-quiet",
                            "-output", f"postProcessing/N{N}"])
                     z, u = bm.read_profile(case, f"postProcessing/N{N}")
-                    T = dv.metrics(c.u_layers, dv.slab_average(c, z, u))["T"]
+                    T = metrics.rmsle_theil(c.u_layers, metrics.slab_average(c, z, u))["T"]
                     if abs(T - T_ref) < 1e-3:
                         coarse = {"N": N, "T_dem": T, "solve_s": bm.ngf_inprocess(case, N, rep400)}
                         break

@@ -28,8 +28,7 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import rockIceFoamMatrix as M  # noqa: E402
+import rockIceFoamMatrix as M
 
 
 def main():

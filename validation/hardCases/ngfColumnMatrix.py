@@ -32,11 +32,10 @@ import subprocess
 import sys
 import tempfile
 
+from rockice import reference
+
 D_SMALL = 0.005
-LAWS = {  # Table 1, gravity-driven
-    "rock": (0.38, 0.74, 0.412),   # mu_con 0.6
-    "ice": (0.144, 0.44, 0.147),   # mu_con 0.01
-}
+LAWS = {"rock": reference.ROCK_ROCK, "ice": reference.ICE_ICE}   # Table 1, gravity-driven
 # the contact laws of a case unless it sets its own (granularProperties muI):
 # Table 1, with the ice law for rock-ice contacts (friction 0.01)
 CONTACT_LAWS = {"rockRock": LAWS["rock"], "iceIce": LAWS["ice"], "rockIce": LAWS["ice"]}
@@ -49,22 +48,17 @@ HEADER = """FoamFile
 
 
 def mixture_law(Ci, R, laws=None):
-    """Eqs. 2-5 for a uniform C_i (independent of the C++ code). laws: the
-    contact laws {"rockRock", "iceIce", "rockIce"} -> (mu1, mu2, I0); default
-    CONTACT_LAWS."""
+    """The mixture's (mu1, mu2, I0) for a uniform C_i and size ratio R
+    (rockice.reference, Eqs. 2-5). laws: the contact laws {"rockRock",
+    "iceIce", "rockIce"} -> (mu1, mu2, I0); default CONTACT_LAWS."""
     laws = CONTACT_LAWS if laws is None else laws
-    dr, di = (R*D_SMALL, D_SMALL) if R >= 1 else (D_SMALL, D_SMALL/R)
-    wr, wi = (1 - Ci)/dr**2, Ci/di**2
-    pi = wi/(wr + wi)
-    pii, prr = pi*pi, (1 - pi)**2
-    pri = 1 - pii - prr
-    r, i, ri = laws["rockRock"], laws["iceIce"], laws["rockIce"]
-    return tuple(pii*i[k] + prr*r[k] + pri*ri[k] for k in range(3))
+    probs = reference.contact_probs(Ci, *reference.diameters(R, D_SMALL))
+    return reference.mixture_law(*probs, {"rr": laws["rockRock"], "ii": laws["iceIce"], "ri": laws["rockIce"]})
 
 
 def write_case(folder, c):
     R = c.get("R", 1.0)
-    dr, di = (R*D_SMALL, D_SMALL) if R >= 1 else (D_SMALL, D_SMALL/R)
+    dr, di = reference.diameters(R, D_SMALL)
     os.makedirs(os.path.join(folder, "constant"))
     os.makedirs(os.path.join(folder, "system"))
     lam = c.get("lambda", 0.4)

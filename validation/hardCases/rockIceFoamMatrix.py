@@ -67,15 +67,15 @@ import sys
 import tempfile
 
 import numpy as np
+from ngfColumnMatrix import CONTACT_LAWS, D_SMALL, mixture_law
+from rockice import foam as ff
+from rockice import reference
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
 TUT = os.path.join(ROOT, "tutorials", "chute2D")
 # copies a case as committed, without what a user's run left in it
 COPY_CASE = os.path.join(ROOT, "applications", "utilities", "scripts", "rockIceCopyCase")
-from rockice import foam as ff  # noqa: E402
-sys.path.insert(0, HERE)
-from ngfColumnMatrix import CONTACT_LAWS, D_SMALL, mixture_law  # noqa: E402
 
 G0 = 9.81
 H_TUT = 0.1          # tutorial layer thickness (20 small diameters)
@@ -83,7 +83,7 @@ NUM = re.compile(r"(?<![\w.])[-+]?(nan|inf)(?![\w])", re.I)
 
 
 def diameters(R):
-    return (R*D_SMALL, D_SMALL) if R >= 1 else (D_SMALL, D_SMALL/R)
+    return reference.diameters(R, D_SMALL)
 
 
 def case_laws(c):

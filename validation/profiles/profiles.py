@@ -10,7 +10,7 @@ models (phi = 0.6 as the paper; the DEM's measured phi(z)); u(z) against
 the DEM by RMSLE and Theil's T over the flowing layers (Appendix B).
 Also: the single-phase mu(I) fits against Table 1, the DEM contact fractions
 against Eqs. 3-5, and a test of the base condition of the fluidity
-(solve_bvp, validation/columnSpeed/solveBvp.py).
+(solve_bvp, validation/rockice/reference.py).
 
     validation/profiles/run            # everything; writes README.md, results.json, plots/
     validation/profiles/run --ci --out DIR   # reduced (no timing repeats, no
@@ -30,10 +30,9 @@ import time
 import warnings
 
 import numpy as np
+from rockice import dem, metrics, modelcases, reference, study
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import demValidation as dv  # noqa: E402
 
 COLORS = {"local": "tab:blue", "NGF": "tab:red", "cw-local": "tab:green",
           "cw-local bulk": "tab:olive", "local chute2D": "tab:cyan", "NGF chute2D": "tab:purple"}
@@ -52,7 +51,7 @@ def run_models(case, fits, tmp, repeats, proc_repeats, chute2D, ci=False):
     rows = []
     models = ["local", "NGF"] + (["cw-local"] if case.species == "mixture" else [])
     for cset in SETS:
-        laws, notes = dv.coefficient_set(case, cset, fits)
+        laws, notes = dem.coefficient_set(case, cset, fits)
         pressures = PRESSURES if (cset == "table1" or not ci) else ("phi0.6",)
         variants = [(m, pr, "layers") for m in models for pr in pressures]
         if case.species == "mixture" and (cset == "table1" or not ci):
@@ -60,9 +59,9 @@ def run_models(case, fits, tmp, repeats, proc_repeats, chute2D, ci=False):
         for model, pressure, conc in variants:
             name = model + (" bulk" if conc == "bulk" else "")
             d = os.path.join(tmp, f"{case.name}_{cset}_{name.replace(' ', '_')}_{pressure}")
-            dv.write_case(d, case, laws, model, pressure, N=400, mesh="surfaceGraded",
+            modelcases.write_case(d, case, laws, model, pressure, N=400, mesh="surfaceGraded",
                           concentration=conc)
-            r = dv.run_ngf(d, repeats=repeats, process_repeats=proc_repeats)
+            r = modelcases.run_ngf(d, repeats=repeats, process_repeats=proc_repeats)
             row = {"case": case.name, "model": name, "set": cset, "pressure": pressure,
                    "status": r["status"], "message": r["message"], "notes": notes,
                    "solve_s": r.get("solve_s"), "process_s": r.get("process_s"),
@@ -74,13 +73,13 @@ def run_models(case, fits, tmp, repeats, proc_repeats, chute2D, ci=False):
                 row["profile"] = pf
                 row["u_surface"] = float(np.max(pf["uOverSqrtGH"]))
                 if case.flowing:
-                    up = dv.slab_average(case, pf["z"], pf["u"])
+                    up = metrics.slab_average(case, pf["z"], pf["u"])
                     row["u_pred"] = up
-                    row.update(dv.metrics(case.u_layers, up))
+                    row.update(metrics.rmsle_theil(case.u_layers, up))
             rows.append(row)
         if chute2D:
             for model in ("local", "NGF"):
-                res, why = dv.run_chute2D(case, laws, model, tmp)
+                res, why = modelcases.run_chute2D(case, laws, model, tmp)
                 row = {"case": case.name, "model": f"{model} chute2D", "set": cset, "pressure": "phi0.6",
                        "notes": notes, "laws": laws, "solver": "rockIceFoam chute2D, 40 cells"}
                 if res is None:
@@ -91,16 +90,16 @@ def run_models(case, fits, tmp, repeats, proc_repeats, chute2D, ci=False):
                     raise RuntimeError(f"chute2D failed for {case.name}:\n{res['message']}")
                 # rockIceFoam has no exact static state (a regularised
                 # viscosity creeps): at rest when its top speed stays below
-                # the DEM's criterion dv.U_STATIC
+                # the DEM's criterion dem.U_STATIC
                 us = float(np.max(res["profile"]["uOverSqrtGH"]))
-                row.update(status="static" if us < dv.U_STATIC else res["status"],
+                row.update(status="static" if us < dem.U_STATIC else res["status"],
                            message=res["message"], solve_s=None,
                            process_s=res["process_s"], profile=res["profile"],
                            steady_change=res["steady_change"], u_surface=us)
                 if case.flowing:
-                    up = dv.slab_average(case, res["profile"]["z"], res["profile"]["u"])
+                    up = metrics.slab_average(case, res["profile"]["z"], res["profile"]["u"])
                     row["u_pred"] = up
-                    row.update(dv.metrics(case.u_layers, up))
+                    row.update(metrics.rmsle_theil(case.u_layers, up))
                 rows.append(row)
     return rows
 
@@ -110,24 +109,22 @@ def base_condition_study(case, fits, tmp):
     ngfColumnDict baseFluidity zero | local | zeroGradient, on the DEM's C_i
     table; own coefficients, phi = 0.6): does a wall condition restore the
     basal shear that G(0) = 0 removes? G(0) = 0 is also solved with solve_bvp
-    (validation/columnSpeed/solveBvp.py, tol 1e-4, the paper's method) as an
+    (validation/rockice/reference.py, tol 1e-4, the paper's method) as an
     independent check of ngfColumn."""
-    sys.path.insert(0, os.path.join(dv.ROOT, "validation", "columnSpeed"))
-    from solveBvp import Column
-    laws, _ = dv.coefficient_set(case, "own", fits)
+    laws, _ = dem.coefficient_set(case, "own", fits)
     out = {}
     for base in ("zero", "local", "zeroGradient"):
         d = os.path.join(tmp, f"{case.name}_base_{base}")
-        dv.write_case(d, case, laws, "NGF", "phi0.6", N=400, mesh="surfaceGraded", base=base)
-        r = dv.run_ngf(d)
+        modelcases.write_case(d, case, laws, "NGF", "phi0.6", N=400, mesh="surfaceGraded", base=base)
+        r = modelcases.run_ngf(d)
         if "profile" not in r:
             raise RuntimeError(f"ngfColumn baseFluidity {base} on {case.name}: {r['message']}")
-        up = dv.slab_average(case, r["profile"]["z"], r["profile"]["u"])
-        m = dv.metrics(case.u_layers, up)
+        up = metrics.slab_average(case, r["profile"]["z"], r["profile"]["u"])
+        m = metrics.rmsle_theil(case.u_layers, up)
         m.update(u_pred=up, basal_ratio=float(up[0]/case.u_layers[0]))
         out[base] = m
     kw = dict(theta_deg=case.theta, H=case.H, rock=(case.d_r, case.rho_r), ice=(case.d_i, case.rho_i),
-              laws=laws, lam=dv.LAMBDA, phi=dv.PHI_PAPER, g=case.g)
+              laws=laws, lam=modelcases.LAMBDA, phi=modelcases.PHI_PAPER, g=case.g)
     if case.species == "mixture":
         zt, ct = case.table("C_i")
         kw["table"] = (zt*case.H, ct)
@@ -135,9 +132,9 @@ def base_condition_study(case, fits, tmp):
         kw["Ci"] = case.Ci
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        sol = Column(base="zero", **kw).solve(1e-4, max_nodes=20000)
+        sol = reference.Column(base="zero", **kw).solve(1e-4, max_nodes=20000)
     zz = np.linspace(0, case.H, 2001)
-    out["bvp_zero"] = dv.metrics(case.u_layers, dv.slab_average(case, zz, sol.sol(zz)[2]))
+    out["bvp_zero"] = metrics.rmsle_theil(case.u_layers, metrics.slab_average(case, zz, sol.sol(zz)[2]))
     out["bvp_zero"]["status"] = int(sol.status)
     return out
 
@@ -149,7 +146,7 @@ def pooled(rows, cases, model, cset, pressure, species):
         return None
     u = np.concatenate([cases[r["case"]].u_layers for r in sel])
     up = np.concatenate([r["u_pred"] for r in sel])
-    m = dv.metrics(u, up)
+    m = metrics.rmsle_theil(u, up)
     m["cases"] = len(sel)
     m["max_T"] = max(r["T"] for r in sel)
     return m
@@ -167,7 +164,7 @@ def creeping(case, rows):
             continue
         laws = r0[0]["laws"]
         C = case.p["C_i"][case.layers]
-        prr, pii, pri = dv.contact_probs(C, case.d_r, case.d_i)
+        prr, pii, pri = reference.contact_probs(C, case.d_r, case.d_i)
         mu1 = prr*laws["rr"][0] + pii*laws["ii"][0] + pri*laws["ri"][0]
         creep = math.tan(math.radians(case.theta)) <= mu1
         if not creep.any():
@@ -179,7 +176,7 @@ def creeping(case, rows):
         for r in r0:
             up = r["u_pred"][creep]
             with np.errstate(divide="ignore"):
-                lr = np.log(np.maximum(up, dv.U_FLOOR)/u)
+                lr = np.log(np.maximum(up, metrics.U_FLOOR)/u)
             o[r["model"]] = {"zero_layers": int(np.sum(up <= 0)), "max_u": float(up.max()),
                              "RMSLE": float(np.sqrt(np.mean(lr**2))),
                              "geo_ratio": float(np.exp(np.mean(lr)))}
@@ -201,19 +198,19 @@ def fit_sensitivity(cl, fits):
         for c in cl:
             if not c.flowing:
                 continue
-            laws, _ = dv.coefficient_set(c, "own", fits)
-            laws_s, _ = dv.coefficient_set(c, "own", alt)
+            laws, _ = dem.coefficient_set(c, "own", fits)
+            laws_s, _ = dem.coefficient_set(c, "own", alt)
             if laws_s == laws:
                 continue
             o = {}
             for model in ("local", "NGF"):
                 d = os.path.join(tmp, f"{c.name}_{model}")
-                dv.write_case(d, c, laws_s, model, "phi0.6", N=400, mesh="surfaceGraded")
-                r = dv.run_ngf(d)
+                modelcases.write_case(d, c, laws_s, model, "phi0.6", N=400, mesh="surfaceGraded")
+                r = modelcases.run_ngf(d)
                 if "profile" not in r:
                     o[model] = {"status": r["status"]}
                     continue
-                m = dv.metrics(c.u_layers, dv.slab_average(c, r["profile"]["z"], r["profile"]["u"]))
+                m = metrics.rmsle_theil(c.u_layers, metrics.slab_average(c, r["profile"]["z"], r["profile"]["u"]))
                 m["status"] = r["status"]
                 o[model] = m
             out[c.name] = o
@@ -227,7 +224,7 @@ def flowing_range(cases, rows):
     outcome (flowing or static: at rest below the flowing range) and that
     of every model run (ngfColumn: its own outcome, static when
     tan(theta) <= mu1bar everywhere; rockIceFoam: top speed below
-    dv.U_STATIC sqrt(gH)), with the top speed of each. agree: the model
+    dem.U_STATIC sqrt(gH)), with the top speed of each. agree: the model
     flows exactly when the DEM does."""
     out = {}
     for name, c in cases.items():
@@ -265,7 +262,7 @@ def plot_case(case, rows, path):
         a0, a1, a2 = axs[i]
         a0.plot(ct, zt, "s-", color="tab:cyan", ms=4, label="C_i (DEM)")
         a0.plot(pp, zp, "^-", color="0.4", ms=4, label="phi (DEM)")
-        a0.axvline(dv.PHI_PAPER, color="0.6", ls=":", lw=1)
+        a0.axvline(modelcases.PHI_PAPER, color="0.6", ls=":", lw=1)
         a0.set_xlim(-0.02, 1.02)
         a0.set_ylim(0, 1.05)
         a0.set_xlabel("C_i, phi")
@@ -388,10 +385,10 @@ def plot_rheology(cases, fits, path):
             if c.name in f["cases"]:
                 ax.plot(c.p["I"][c.bulk], c.p["mu"][c.bulk], "x", color=col, ms=5)
                 ax.axhline(math.tan(math.radians(c.theta)), color=col, lw=0.5, ls=":")
-        ax.plot(Ig, dv.muI(Ig, *f["table1"]), "--", color=col, lw=1,
+        ax.plot(Ig, reference.muI(Ig, *f["table1"]), "--", color=col, lw=1,
                 label=f"{sp}: Table 1 (mu_con {mc:g})")
         if f["fitted"]:
-            ax.plot(Ig, dv.muI(Ig, *f["law"]), "-", color=col, lw=1.5, label=f"{sp}: DEM fit")
+            ax.plot(Ig, reference.muI(Ig, *f["law"]), "-", color=col, lw=1.5, label=f"{sp}: DEM fit")
         ax.plot([], [], "x", color=col, label=f"{sp} DEM bulk layers ({len(f['cases'])} cases)")
     ax.set_xscale("log")
     ax.set_xlabel("I")
@@ -411,7 +408,7 @@ def contact_fractions(cases):
         m = c.inside & np.isfinite(c.p["C_i"]) & np.isfinite(c.p["f_rr"])
         if not m.any():
             continue
-        q = dv.contact_probs(c.p["C_i"][m], c.d_r, c.d_i)
+        q = reference.contact_probs(c.p["C_i"][m], c.d_r, c.d_i)
         out[c.name] = {k: {"rms": float(np.sqrt(np.mean((c.p[k][m] - qq)**2))),
                            "mean_diff": float(np.mean(c.p[k][m] - qq))}
                        for k, qq in zip(("f_rr", "f_ii", "f_ri"), q)}
@@ -436,7 +433,7 @@ def plot_contacts(cases, path):
             ax.plot(c.p["C_i"][m], c.p[k][m], "o", ms=4, mfc="none", color=cm[c.R], label=c.name)
     for R in Rs:
         dr = 0.005*max(R, 1)
-        q = dv.contact_probs(Cg, dr, dr/R)
+        q = reference.contact_probs(Cg, dr, dr/R)
         for ax, qq in zip(axs, q):
             ax.plot(Cg, qq, "-", color=cm[R], lw=1.2, label=f"Eqs. 3-5, R = {R:g}")
     for ax, k in zip(axs, ("p_rr", "p_ii", "p_ri")):
@@ -484,7 +481,7 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
     w("- rockIceFoam: `local chute2D`, `NGF chute2D` = the same scene (granularProperties, theta, H, the "
       "DEM's C_i(z) as cell values) in rockIceFoam's periodic 2D chute (tutorials/chute2D/segregated as the "
       "template: 40 cells across the layer, 20 % air above, no-slip base, from rest to 30 s), u sampled "
-      "at the end (`demValidation.run_chute2D`); its time is rockIceFoam's wall time. The local "
+      "at the end (`rockice.modelcases.run_chute2D`); its time is rockIceFoam's wall time. The local "
       "model runs as the local tutorials do (chute2D rock, wellMixed): `faceViscosity faceRheology` "
       "and `PIMPLE { consistent yes; }`; NGF as the segregated tutorial (harmonic face viscosity, "
       "interFoam's pressure coupling).")
@@ -496,7 +493,7 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
       "our set has no single-phase case of a friction (mu_ri 0.05, 0.1) or too few angles (below).")
     w(f"- Errors over the flowing layers j (slab centre inside the layer, DEM u > 0, creeping layers "
       "included), model speed averaged over each slab: RMSLE (Eq. B1, natural log) and Theil's T "
-      f"(Eq. B2), u in sqrt(gH). A model speed of exactly 0 enters RMSLE as {dv.U_FLOOR:g} sqrt(gH) "
+      f"(Eq. B2), u in sqrt(gH). A model speed of exactly 0 enters RMSLE as {metrics.U_FLOOR:g} sqrt(gH) "
       "(column `zero`: how many layers). Pooled rows put all layers of the cases together (Fig. 6j).")
     w("")
     w("## Coefficient sets")
@@ -550,11 +547,11 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
     w("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         c = cases[r["case"]]
-        dem = c.describe() + ("; DEM static" if c.static else "") + ("" if c.steady else "; DEM not steady")
+        dem_case = c.describe() + ("; DEM static" if c.static else "") + ("" if c.steady else "; DEM not steady")
         out = r["status"]
         if r["status"] == "noSteadyState":
             out = "no steady state"
-        w(f"| {r['case']} | {dem} | {r['model']} | {r['set']} | {r['pressure']} | {out} | "
+        w(f"| {r['case']} | {dem_case} | {r['model']} | {r['set']} | {r['pressure']} | {out} | "
           f"{r.get('n', '-')} | {r.get('n_zero', '-')} | {fmt(r.get('RMSLE'))} | {fmt(r.get('T'))} | "
           f"{fmt(r.get('solve_s', float('nan'))*1e6 if r.get('solve_s') else None, '%.0f')} | "
           f"{fmt(r.get('process_s', float('nan'))*1e3 if r.get('process_s') else None, '%.0f')} |")
@@ -582,7 +579,7 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
           "yet: no mixture case in the DEM data**.")
     else:
         best = min(mixp, key=lambda m: m["max_T"])
-        nq = len([n for n in dv.queued_cases() if n.startswith("mix")])
+        nq = len([n for n in dem.queued_cases() if n.startswith("mix")])
         unsteady = [n for n, c in cases.items() if c.species == "mixture" and not c.steady]
         w(f"Target (T <= 0.1 over all mixture cases, NGF with DEM C_i(z)): best worst-case "
           f"T = {best['max_T']:.3f} over the {best['cases']} mixture case(s) in so far (of {nq} queued): "
@@ -593,8 +590,8 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
     w("")
     w("Every DEM case against every model run (ngfColumn: its own outcome, `static` when "
       "tan(theta) <= mu1bar in every node, the zero profile; rockIceFoam chute2D: `static` when its top "
-      f"speed stays below {dv.U_STATIC:g} sqrt(gH), the DEM's criterion, after 30 s from rest). A DEM case "
-      f"is `static` (does not flow) when its surface speed u_s stays below {dv.U_STATIC:g} sqrt(gH) (the DEM "
+      f"speed stays below {dem.U_STATIC:g} sqrt(gH), the DEM's criterion, after 30 s from rest). A DEM case "
+      f"is `static` (does not flow) when its surface speed u_s stays below {dem.U_STATIC:g} sqrt(gH) (the DEM "
       "study's criterion, validation/dem/analyse.py): below the flowing range, the flowing-range checks of "
       "the DEM queue, started from rest; such a layer may still creep intermittently (u_s in the table). "
       "Cells: outcome of each contact-probability model at phi = 0.6, `flows` or `static`, with the top "
@@ -665,7 +662,7 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
       "(ngfColumnDict `baseFluidity`; in rockIceFoam the base patch of 0/G): G(0) = 0 (`zero`, the "
       "paper's), G(0) = G_loc(0) (`local`: the local fluidity at the wall) and G'(0) = 0 "
       "(`zeroGradient`: no fluidity flux through the wall). `bvp` = G(0) = 0 solved independently "
-      "with scipy's solve_bvp (validation/columnSpeed/solveBvp.py, tol 1e-4), the paper's method.")
+      "with scipy's solve_bvp (validation/rockice/reference.py, tol 1e-4), the paper's method.")
     w("")
     w("| case | T local | T NGF | basal ratio local | basal ratio NGF | T G(0)=0 (bvp) | "
       "T G(0)=G_loc | T G'(0)=0 | basal ratio G(0)=G_loc / G'(0)=0 |")
@@ -731,8 +728,8 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
         mc = c.mu_con["rr" if c.species == "rock" else "ii"]
         f = fits.get(mc)
         mu = math.tan(math.radians(c.theta))
-        inv = lambda law: law[2]*(mu - law[0])/(law[1] - mu) if law[0] < mu < law[1] else float("nan")
-        w(f"| {c.name} | {c.theta:g} | {c.core_mean('I'):.3f} | {inv(dv.TABLE1[mc]):.3f} | "
+        inv = lambda law: reference.inertial_number(mu, *law) if law[0] < mu < law[1] else float("nan")
+        w(f"| {c.name} | {c.theta:g} | {c.core_mean('I'):.3f} | {inv(reference.TABLE1[mc]):.3f} | "
           f"{fmt(inv(f['law']) if f and f['fitted'] else None)} | {c.core_mean('mu'):.3f} | {mu:.3f} |")
     w("")
     w("Contact fractions measured in DEM (fraction of rock-rock, ice-ice, rock-ice contacts per slab) "
@@ -750,13 +747,13 @@ def write_readme(path, args, cases, rows, fits, pools, creep, basal, contacts, m
     w("## Not there yet")
     w("")
     have = set(cases)
-    missing = [n for n in dv.queued_cases() if n not in have]
+    missing = [n for n in dem.queued_cases() if n not in have]
     if missing:
         w("DEM cases queued in `validation/dem/queue/reference.txt` but not in `validation/dem/data/` yet: "
           + ", ".join(f"`{n}`" for n in missing) + ". Re-run `validation/profiles/run` when they land.")
     else:
         w("Every queued DEM case is in.")
-    ok, why = dv.chute2D_available()
+    ok, why = modelcases.chute2D_available()
     w("")
     if not ok:
         w(f"rockIceFoam chute2D: {why}; `validation/profiles/run` includes it once it is there.")
@@ -778,7 +775,7 @@ def main():
     ap.add_argument("--ci", action="store_true",
                     help="reduced: no timing repeats, no base-condition study, DEM phi(z) with Table 1 only")
     ap.add_argument("--out", default=HERE, help="output folder (default: validation/profiles)")
-    ap.add_argument("--data", default=dv.DEM_DATA, help="DEM data folder")
+    ap.add_argument("--data", default=dem.DEM_DATA, help="DEM data folder")
     ap.add_argument("--cases", default="*", help="case names: comma-separated globs")
     ap.add_argument("--repeats", type=int, default=None, help="in-process solve repeats (default 200; ci 1)")
     ap.add_argument("--proc-repeats", type=int, default=None, help="whole-process repeats (default 3; ci 0)")
@@ -794,13 +791,13 @@ def main():
     if args.chute2D is None:
         args.chute2D = not args.ci
     t_start = time.perf_counter()
-    mach = dv.machine()
-    cl = dv.load_cases(args.data, args.cases)
+    mach = study.machine()
+    cl = dem.load_cases(args.data, args.cases)
     if not cl:
         sys.exit(f"no DEM cases in {args.data}")
     cases = {c.name: c for c in cl}
-    allcases = dv.load_cases(args.data)       # fits use every pure case
-    fits = dv.own_fits(allcases)
+    allcases = dem.load_cases(args.data)       # fits use every pure case
+    fits = dem.own_fits(allcases)
     os.makedirs(args.out, exist_ok=True)
     plotdir = os.path.join(args.out, "plots")
     os.makedirs(plotdir, exist_ok=True)
@@ -898,7 +895,7 @@ def main():
                                   if d else None) for n, d in basal.items()}}
     json.dump(res, open(os.path.join(args.out, "results.json"), "w"), indent=1,
               default=lambda o: o.tolist() if isinstance(o, np.ndarray) else float(o))
-    print(f"wrote {dv.rel(os.path.join(args.out, 'README.md'))} ({t_total:.1f} s)")
+    print(f"wrote {dem.rel(os.path.join(args.out, 'README.md'))} ({t_total:.1f} s)")
 
 
 if __name__ == "__main__":

@@ -5,7 +5,7 @@ pipeline (applications/test/cases/validationProfilesTest.sh):
 
 - syn_mix_creep: R = 0.7, theta = 16 deg, a rock-rich base below an
   ice-rich top (C_i 0.3 -> 0.95 over one slab), Table 1 laws; u from the
-  paper's method (scipy solve_bvp of NGF at tol 1e-6, validation/columnSpeed/solveBvp.py,
+  paper's method (scipy solve_bvp of NGF at tol 1e-6, validation/rockice/reference.py,
   an implementation independent of ngfColumn), slab-averaged. The pipeline's
   NGF must reproduce it (T ~ 0) and its local model must be exactly zero in
   the creeping base.
@@ -29,14 +29,9 @@ import warnings
 
 import h5py
 import numpy as np
+from rockice.reference import ICE_ICE, ROCK_ROCK, Column, contact_probs, inertial_number
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "columnSpeed"))
-from solveBvp import Column  # noqa: E402
-
-LAW_X = (0.40, 0.70, 0.35)          # synthetic rock law (Table 1: 0.38, 0.74, 0.412)
-T1_ROCK = (0.38, 0.74, 0.412)
-T1_ICE = (0.144, 0.44, 0.147)
+LAW_X = (0.40, 0.70, 0.35)          # synthetic rock law, not Table 1's
 DS, SLAB, Z_BED, H, NSLAB = 0.005, 0.01, 0.0085, 0.1, 13
 G = 9.81
 
@@ -76,11 +71,9 @@ def base_profiles(theta, Ci_slab, d_r, d_i):
     rho = np.where(inside, C*1000 + (1 - C)*2500, np.nan)
     d = np.where(inside, C*d_i + (1 - C)*d_r, np.nan)
     phi = np.where(inside, 0.6, 0.0)
-    wr, wi = (1 - C)/d_r**2, C/d_i**2
-    pi_ = wi/(wr + wi)
-    pr = 1 - pi_
-    return dict(z=z, z_lo=z_lo, z_hi=z_hi, C_i=C, rho=rho, d=d, phi=phi, f_rr=pr**2, f_ii=pi_**2,
-                f_ri=1 - pr**2 - pi_**2), inside
+    f_rr, f_ii, f_ri = contact_probs(C, d_r, d_i)
+    return dict(z=z, z_lo=z_lo, z_hi=z_hi, C_i=C, rho=rho, d=d, phi=phi, f_rr=f_rr, f_ii=f_ii,
+                f_ri=f_ri), inside
 
 
 def mixture(outdir):
@@ -92,7 +85,7 @@ def mixture(outdir):
     Ci = np.where(zeta < 0.45, 0.3, 0.95)
     Ci = np.where(np.abs(zeta - 0.45) < 0.05, 0.625, Ci)
     prof, inside = base_profiles(theta, Ci, d_r, d_i)
-    laws = {"rr": T1_ROCK, "ii": T1_ICE, "ri": T1_ICE}
+    laws = {"rr": ROCK_ROCK, "ii": ICE_ICE, "ri": ICE_ICE}
     col = Column(theta, H, (d_r, 2500), (d_i, 1000), laws, lam=0.4, phi=0.6, g=G,
                  table=(zeta[inside]*H, Ci[inside]))
     with warnings.catch_warnings():
@@ -114,9 +107,8 @@ def mixture(outdir):
 
 def rock(outdir, theta):
     prof, inside = base_profiles(theta, np.zeros(NSLAB), DS, DS)
-    mu1, mu2, I0 = LAW_X
     mu = math.tan(math.radians(theta))
-    I = I0*(mu - mu1)/(mu2 - mu)
+    I = inertial_number(mu, *LAW_X)
     c = (2/3)*(I/DS)*math.sqrt(0.6*G*math.cos(math.radians(theta)))
     bag = lambda x: c*(H**1.5 - np.clip(H - x, 0, None)**1.5)
     prof["u"] = np.array([slab_mean(bag, lo, hi) if ins else np.nan

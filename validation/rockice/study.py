@@ -45,3 +45,16 @@ def cpu_model():
     except OSError:
         pass
     return "unknown"
+
+
+def machine():
+    """CPU model and core count (lscpu), the load at the time of the call."""
+    model = "unknown"
+    try:
+        for line in subprocess.run(["lscpu"], capture_output=True, text=True).stdout.splitlines():
+            if line.startswith("Model name"):
+                model = line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return {"cpu": model, "cores": os.cpu_count(), "loadavg": os.getloadavg()[0]}
+

@@ -58,8 +58,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import segregation as seg  # noqa: E402
+from rockice.reference import ice_segregation_length  # noqa: E402
 
 STAGE1_CASE = "mix_R1_C0.5_t20"
 STAGE2_CASE = "mix_R2_C0.5_t20"
@@ -114,7 +114,7 @@ def sinks_at_02(case2, closure):
     DEM case, in d_S (negative: ice sinks there)"""
     d_r = case2["dS"]*max(case2["R"], 1.0)
     d_i = d_r/case2["R"]
-    return seg.ice_length(closure, d_r, d_i, case2["rhoR"], case2["rhoI"], 0.2)/case2["dS"]
+    return ice_segregation_length(closure, d_r, d_i, case2["rhoR"], case2["rhoI"], 0.2)/case2["dS"]
 
 
 def stage1(case, tmp, closure, nCells):

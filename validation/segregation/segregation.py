@@ -45,13 +45,12 @@ import numpy as np
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from rockice.metrics import rmsle_theil  # noqa: E402
+from rockice.reference import ice_segregation_length, table1_law  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 
-# Table 1, gravity-driven fits, by contact friction
-TABLE1 = {0.01: (0.144, 0.44, 0.147), 0.05: (0.21, 0.548, 0.289),
-          0.1: (0.245, 0.60, 0.3), 0.6: (0.38, 0.74, 0.412)}
 CLOSURE_DEFAULTS = {"CS": 0.26, "CD": 0.081, "A": 0.042, "kappa": 0.0,
                     "kappaRho": 0.0, "frictionFactor": 1.0}
 ZERO_SPEED = 1e-6     # sqrt(gH): a model speed of 0 in RMSLE
@@ -63,13 +62,6 @@ def attr(a, key, default=None):
     if isinstance(v, bytes):
         v = v.decode()
     return v
-
-
-def law(mu_con):
-    k = min(TABLE1, key=lambda m: abs(m - mu_con))
-    if abs(k - mu_con) > 1e-9:
-        raise ValueError(f"no Table 1 law for contact friction {mu_con}")
-    return TABLE1[k]
 
 
 def t_seg(t, com_ice, com_rock, t_final_from=None):
@@ -139,7 +131,7 @@ def write_case(case, tmp, closure, nCells, writeInterval):
     R, dS = case["R"], case["dS"]
     dr = dS*max(R, 1.0)
     di = dr/R
-    rr, ii, ri = law(case["mu_rr"]), law(case["mu_ii"]), law(case["mu_ri"])
+    rr, ii, ri = table1_law(case["mu_rr"]), table1_law(case["mu_ii"]), table1_law(case["mu_ri"])
     coeffs = " ".join(f"{k} {v:.10g};" for k, v in closure.items())
     head = "FoamFile { version 2.0; format ascii; class dictionary; object %s; }\n"
     with open(os.path.join(d, "constant", "granularProperties"), "w") as f:
@@ -265,10 +257,8 @@ def compare(case, model):
     res["layers"] = int(flowing.sum())
     res["zero"] = int(np.sum(u_mod <= 0))
     if flowing.sum() > 0:
-        um = np.maximum(u_mod, ZERO_SPEED)
-        res["RMSLE"] = float(np.sqrt(np.mean((np.log(u_dem) - np.log(um))**2)))
-        rms = lambda x: float(np.sqrt(np.mean(x**2)))
-        res["T"] = rms(u_dem - u_mod)/(rms(u_dem) + rms(u_mod))
+        m = rmsle_theil(u_dem, u_mod, floor=ZERO_SPEED)
+        res["RMSLE"], res["T"] = m["RMSLE"], m["T"]
     if flowing.sum() > 0:
         k = np.argmax(flowing)
         res["base_Ci_dem"] = float(pr["C_i"][k])
@@ -289,10 +279,8 @@ def compare(case, model):
     if ngf is not None and flowing.sum() > 0:
         u_ngf = np.array([slab_mean(ngf["z"], ngf["u"], lo - case["z_bed"], hi - case["z_bed"])
                           for lo, hi in zip(pr["z_lo"][flowing], pr["z_hi"][flowing])])/uH
-        un = np.maximum(u_ngf, ZERO_SPEED)
-        rms = lambda x: float(np.sqrt(np.mean(x**2)))
-        res["RMSLE_ngfDemCi"] = float(np.sqrt(np.mean((np.log(u_dem) - np.log(un))**2)))
-        res["T_ngfDemCi"] = rms(u_dem - u_ngf)/(rms(u_dem) + rms(u_ngf))
+        m = rmsle_theil(u_dem, u_ngf, floor=ZERO_SPEED)
+        res["RMSLE_ngfDemCi"], res["T_ngfDemCi"] = m["RMSLE"], m["T"]
     res["_plot"] = {"zc": zc, "flowing": flowing, "u_dem": pr["u"]/uH, "Ci_dem": pr["C_i"],
                     "u_mod_slab": u_mod, "tH": tH, "uH": uH}
     return res
@@ -300,7 +288,7 @@ def compare(case, model):
 
 def plot_case(case, model, res, path):
     fig, ax = plt.subplots(1, 3, figsize=(13, 4))
-    H, tH, uH = case["H"], res["_plot"]["tH"], res["_plot"]["uH"]
+    H, tH = case["H"], res["_plot"]["tH"]
     ts = case["ts"]
     ax[0].plot(ts["t"]/tH, ts["dCOM_over_fin"], "k-", lw=0.8, label="DEM")
     ax[0].plot(model["ts"]["t"]/tH, model["ts"]["dCOM_over_fin"], "r-", label="model")
@@ -350,37 +338,17 @@ def f0(x):
         return str(x)
 
 
-def ice_length(closure, d_r, d_i, rho_r, rho_i, Ci):
-    """Segregation length S(C_i) of ice (w_i = gammaDot (1 - C_i) S): the
-    pointwise closure of granularCore::segregationClosure::length
-    (src/granularCore/segregationVelocity.C), restated here for the sign
-    constraint (keep the two alike)"""
-    Cr = 1 - Ci
-    dbar = Ci*d_i + Cr*d_r
-    lnRho = math.log(rho_r/rho_i)
-    Clight = Ci if lnRho >= 0 else Cr
-    Srho = closure["CD"]*dbar*lnRho*(1 + closure.get("kappaRho", 0.0)*(2*Clight - 1))
-    lnR = math.log(d_i/d_r)
-    if lnR == 0:
-        return Srho
-    ice_large = lnR > 0
-    dS = d_r if ice_large else d_i
-    CL = Ci if ice_large else Cr
-    Sd = closure["frictionFactor"]*closure["CS"]*dS*abs(lnR)
-    return Srho + (1 if ice_large else -1)*Sd*(1 + closure["kappa"]*(CL - (1 - CL)))
-
-
 def r2_window(CD, dS=0.005, rhoR=2500.0, rhoI=1000.0):
     """For R = 2 and the given CD (CS published): (f_max, g_min) with ice
     rising at C_i = 0.5 for f < f_max and sinking at C_i = 0.2 for
-    f (1 + 0.6 kappa) > g_min (pointwise closure, ice_length)"""
+    f (1 + 0.6 kappa) > g_min (pointwise closure, rockice.reference)"""
     c0 = dict(CLOSURE_DEFAULTS, CD=CD, frictionFactor=0.0, kappa=0.0)
     c1 = dict(c0, frictionFactor=1.0)
     d_r, d_i = 2*dS, dS
     out = []
     for Ci in (0.5, 0.2):
-        Srho = ice_length(c0, d_r, d_i, rhoR, rhoI, Ci)
-        Sd = Srho - ice_length(c1, d_r, d_i, rhoR, rhoI, Ci)     # size part at f 1, kappa 0
+        Srho = ice_segregation_length(c0, d_r, d_i, rhoR, rhoI, Ci)
+        Sd = Srho - ice_segregation_length(c1, d_r, d_i, rhoR, rhoI, Ci)     # size part at f 1, kappa 0
         out.append(Srho/Sd)
     return out[0], out[1]
 
@@ -509,7 +477,7 @@ def joint_gaps_lines(rows, calibration):
             txt += " Without this case the fit predicts the wrong direction of segregation for it."
         elif same_closure:
             txt += (" The fit without this case did not move from the joint optimum (its Nelder-Mead "
-                    f"evaluations from there found no better point), so the leave-one-out value is the joint "
+                    "evaluations from there found no better point), so the leave-one-out value is the joint "
                     "fit's: an optimistic bound for a prediction of this case.")
         elif el > max(2*ej, ej + 0.1):
             txt += (" Without this case the fit predicts it clearly worse: the case holds information the "

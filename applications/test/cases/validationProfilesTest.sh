@@ -201,26 +201,25 @@ assert "Cheapest setting" in open(os.path.join(d, "README.md")).read()
 PY
 
 # ---- 4. the rockIceFoam chute2D driver of the pipeline (one short run)
-if "$py" - "$v/profiles" >"$tmp/chute.log" 2>&1 <<'PY'
+if "$py" - >"$tmp/chute.log" 2>&1 <<'PY'
 import sys, tempfile
-sys.path.insert(0, sys.argv[1])
-import demValidation as dv
-ok, why = dv.chute2D_available()
+from rockice import dem, metrics, modelcases
+ok, why = modelcases.chute2D_available()
 if not ok:
     print("SKIP", why)
     sys.exit(3)
-c = [c for c in dv.load_cases(pattern="rock_t25")][0]
-laws, _ = dv.coefficient_set(c, "table1")
-r, _ = dv.run_chute2D(c, laws, "NGF", tempfile.mkdtemp(), cells=40, end_time=10.0)
+c = [c for c in dem.load_cases(pattern="rock_t25")][0]
+laws, _ = dem.coefficient_set(c, "table1")
+r, _ = modelcases.run_chute2D(c, laws, "NGF", tempfile.mkdtemp(), cells=40, end_time=10.0)
 assert r["status"] == "flowing", r
-up = dv.slab_average(c, r["profile"]["z"], r["profile"]["u"])
+up = metrics.slab_average(c, r["profile"]["z"], r["profile"]["u"])
 # against ngfColumn's NGF on the same scene (T 0.204 against DEM): the
 # 2D chute at 40 cells after 10 s must agree within T 0.03 (measured 0.013;
 # 20 cells: 0.056) and keep alpha = 1
-d = dv.write_case(tempfile.mkdtemp() + "/c", c, laws, "NGF")
-n = dv.run_ngf(d)
-ref = dv.slab_average(c, n["profile"]["z"], n["profile"]["u"])
-m = dv.metrics(ref, up)
+d = modelcases.write_case(tempfile.mkdtemp() + "/c", c, laws, "NGF")
+n = modelcases.run_ngf(d)
+ref = metrics.slab_average(c, n["profile"]["z"], n["profile"]["u"])
+m = metrics.rmsle_theil(ref, up)
 print("T(chute2D vs ngfColumn)", m["T"], "alpha", r["alpha_range"], "wall", r["process_s"])
 assert m["T"] < 0.03 and abs(r["alpha_range"][0] - 1) < 0.01 and abs(r["alpha_range"][1] - 1) < 0.01
 PY
