@@ -34,20 +34,17 @@ import re
 import h5py
 import numpy as np
 from scipy.optimize import curve_fit
+from rockice.dem import attribute
+from rockice.reference import TABLE1, TABLE1_SHEAR, contact_probs, diameters, mixture_law, muI
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.environ.get("DEM_DATA", os.path.join(HERE, "data"))
 PLOTS = os.environ.get("DEM_PLOTS", os.path.join(HERE, "plots"))
 QUEUE = os.environ.get("DEM_QUEUE", os.path.join(HERE, "queue", "reference.txt"))
-# Cui et al., Table 1, gravity-driven rows: (mu1, mu2, I0) by contact friction
-TABLE1 = {0.6: (0.38, 0.74, 0.412), 0.1: (0.245, 0.60, 0.3), 0.05: (0.21, 0.548, 0.289),
-          0.01: (0.144, 0.44, 0.147)}
-# Cui et al., Table 1, planar-shear rows. Section 3.2: the dashed predictions
-# of Fig. 5b put "the best-fit mu(I) coefficients of single-phase flows" of
-# Fig. 5a (the planar-shear single-phase runs) into Eq. 2, so the planar-shear
-# mixtures are compared with these rows.
-TABLE1_SHEAR = {0.6: (0.38, 0.74, 0.427), 0.1: (0.261, 0.672, 0.412), 0.05: (0.21, 0.548, 0.289),
-                0.01: (0.16, 0.478, 0.127)}
+# Table 1's planar-shear rows (TABLE1_SHEAR): Section 3.2, the dashed
+# predictions of Fig. 5b put "the best-fit mu(I) coefficients of single-phase
+# flows" of Fig. 5a (the planar-shear single-phase runs) into Eq. 2, so the
+# planar-shear mixtures are compared with these rows.
 G = 9.81
 # planar shear: slabs whose centre lies closer than this (in small diameters)
 # to the base or the lid are wall layers and left out of the bulk
@@ -60,20 +57,11 @@ NAN = float("nan")
 CHUTE_FITS = {}
 
 
-def attr(f, k, default=None):
-    v = f.attrs.get(k, default)
-    if isinstance(v, bytes):
-        v = v.decode()
-    if isinstance(v, np.generic):
-        v = v.item()
-    return v
-
-
 def load(path):
     with h5py.File(path, "r") as f:
         c = {}
         for k in f.attrs:
-            c[k] = attr(f, k)
+            c[k] = attribute(f, k)
         # the file name is the case's identity (a case renamed after its run,
         # e.g. *_rhoI1000, keeps its old name in the HDF5 metadata)
         c["name"] = os.path.splitext(os.path.basename(path))[0]
@@ -110,21 +98,23 @@ def bagnold(c):
     return a, us, 1 - (res ** 2).sum() / ss if ss > 0 else float("nan")
 
 
-def muI(I, mu1, mu2, I0):
-    return mu1 + (mu2 - mu1) / (1 + I0 / I)
+def case_contact_probs(Ci, R, dS):
+    """Eqs. 3-5 (rockice.reference.contact_probs): p_rr, p_ii, p_ri at ice
+    fractions Ci (clipped to [0, 1]) of a case of size ratio R and small
+    diameter dS."""
+    return contact_probs(np.clip(Ci, 0, 1), *diameters(R, dS))
 
 
-def contact_probs(Ci, R, dS):
-    """Eqs. 3-5: p_rr, p_ii, p_ri from the local ice fraction and the size ratio."""
-    dr = dS * max(R, 1.0)
-    di = dr / R
-    Cr = 1 - Ci
-    # number ratio n_r/n_i from the volume fractions
-    with np.errstate(divide="ignore", invalid="ignore"):
-        nr_ni = (Cr / Ci) * (di / dr) ** 3
-        pr = nr_ni * dr / (nr_ni * dr + di)
-    pi_ = 1 - pr
-    return pr ** 2, pi_ ** 2, 1 - pr ** 2 - pi_ ** 2
+def contact_fraction_rms(c):
+    """rms(f_k - p_k) of a mixture case over its bulk slabs, k = rr, ii, ri:
+    the measured contact fractions against Eqs. 3-5 at each slab's C_i (nan
+    without a bulk slab)."""
+    p = c["p"]
+    b = bulk(c) & np.isfinite(p["C_i"]) & np.isfinite(p["f_rr"])
+    if not b.any():
+        return [NAN] * 3
+    q = case_contact_probs(p["C_i"][b], c["params.R"], c["params.dS"])
+    return [math.sqrt(np.mean((p[k][b] - qk) ** 2)) for k, qk in zip(("f_rr", "f_ii", "f_ri"), q)]
 
 
 def save_plot(fig, name):
@@ -179,13 +169,6 @@ def queued(pred=lambda args: True):
             if w and pred(w[1:]):
                 names.append(w[0])
     return names
-
-
-def mixture_coeffs(prr, pii, pri, laws):
-    """Eq. 2: mu1, mu2, I0 of the mixture as the contact-probability-weighted
-    sums of the single-phase coefficients; laws = {'rr', 'ii', 'ri'} ->
-    (mu1, mu2, I0)."""
-    return tuple(prr * laws["rr"][k] + pii * laws["ii"][k] + pri * laws["ri"][k] for k in range(3))
 
 
 def shear_laws(c):
@@ -256,8 +239,7 @@ def shear_analysis(c, excl_d=SHEAR_WALL_EXCL_D):
     ntot = sum(n.values())
     for k in ("rr", "ii", "ri"):
         r["f_" + k] = n[k] / ntot if ntot > 0 else NAN
-    Cb = np.clip(p["C_i"][b], 1e-9, 1 - 1e-9)
-    prr, pii, pri = contact_probs(Cb, c["params.R"], c["params.dS"])
+    prr, pii, pri = case_contact_probs(p["C_i"][b], c["params.R"], c["params.dS"])
     r["p_rr"], r["p_ii"], r["p_ri"] = float(np.mean(prr)), float(np.mean(pii)), float(np.mean(pri))
     laws = shear_laws(c)
     if laws is None:
@@ -265,10 +247,10 @@ def shear_analysis(c, excl_d=SHEAR_WALL_EXCL_D):
         return r
     I = p["I"][b]
     # Eq. 2 with Eqs. 3-5 at each slab's C_i, Eq. 1 at each slab's I
-    m_eq2 = muI(I, *mixture_coeffs(prr, pii, pri, laws))
+    m_eq2 = muI(I, *mixture_law(prr, pii, pri, laws))
     # the same with the measured contact fractions of each slab as the weights
     f = [p["f_" + k][b] for k in ("rr", "ii", "ri")]
-    m_eq2f = muI(I, *mixture_coeffs(f[0], f[1], f[2], laws))
+    m_eq2f = muI(I, *mixture_law(f[0], f[1], f[2], laws))
     r["mu_eq2"], r["mu_eq2_f"] = float(np.mean(m_eq2)), float(np.mean(m_eq2f))
     r["rms_eq2"] = float(np.sqrt(np.mean((p["mu"][b] - m_eq2) ** 2)))
     return r
@@ -455,9 +437,7 @@ def main():
         for c in mix:
             p = c["p"]
             b = bulk(c) & np.isfinite(p["C_i"]) & np.isfinite(p["f_rr"])
-            prr, pii, pri = contact_probs(p["C_i"][b], c["params.R"], c["params.dS"])
-            rms = [math.sqrt(np.nanmean((p[k][b] - q) ** 2)) if b.any() else NAN
-                   for k, q in (("f_rr", prr), ("f_ii", pii), ("f_ri", pri))]
+            rms = contact_fraction_rms(c)
             ts = fnum(c.get("t_seg_s"))
             out.append("| %s | %.3f | %.2f | %.0f | %.3f | %.3f | %.3f |" % (
                 c["name"], c["demProfiles.dCOM_over_fin_window"], ts, ts / c["tau_s"], *rms))
@@ -474,7 +454,7 @@ def main():
         save_plot(fig2, "segregation")
         Cg = np.linspace(0.01, 0.99, 99)
         for R in sorted(set(c["params.R"] for c in mix)):
-            q = contact_probs(Cg, R, 0.005)
+            q = case_contact_probs(Cg, R, 0.005)
             for ax, qq in zip(axs, q):
                 ax.plot(Cg, qq, "-", lw=1, label="Eqs 3-5 R=%g" % R)
         for ax, k in zip(axs, ("p_rr", "p_ii", "p_ri")):
@@ -813,8 +793,8 @@ def planar_shear(shear, plt):
             continue     # a single-phase run: its Table 1 row is drawn below
         Cm = np.mean([r["Ci"] for c, r in zip(shear, res) if shear_key(c) == key and r["n_bulk"]] or [key[0]])
         if laws:
-            q = contact_probs(np.array([Cm]), 1.0, 0.005)
-            axs[0].plot(Ig, muI(Ig, *mixture_coeffs(q[0][0], q[1][0], q[2][0], laws)), "--", color=col,
+            q = case_contact_probs(np.array([Cm]), 1.0, 0.005)
+            axs[0].plot(Ig, muI(Ig, *mixture_law(q[0][0], q[1][0], q[2][0], laws)), "--", color=col,
                         lw=1, label="Eq. 2, C_i = %.2f" % Cm)
     for mc, ls in ((0.6, "-"), (0.1, "-."), (0.01, ":")):
         axs[0].plot(Ig, muI(Ig, *TABLE1_SHEAR[mc]), ls, color="grey", lw=1, label="Table 1 shear %g" % mc)
@@ -823,7 +803,7 @@ def planar_shear(shear, plt):
     axs[1].plot([0, 1], [0, 1], "k--", lw=1, label="imposed")
     labels(axs[1], "u / (gd H)", "(z - z_bed) / H", 5)
     Cg = np.linspace(0.01, 0.99, 99)
-    for qq, k, ls in zip(contact_probs(Cg, 1.0, 0.005), ("rr (o)", "ii (s)", "ri (^)"), ("-", "--", ":")):
+    for qq, k, ls in zip(case_contact_probs(Cg, 1.0, 0.005), ("rr (o)", "ii (s)", "ri (^)"), ("-", "--", ":")):
         axs[2].plot(Cg, qq, ls, color="k", lw=1, label="Eqs. 3-5 p_" + k)
     labels(axs[2], "C_i (bulk)", "contact fraction", 6)
     save_plot(fig, "planar_shear")

@@ -58,3 +58,14 @@ def machine():
         pass
     return {"cpu": model, "cores": os.cpu_count(), "loadavg": os.getloadavg()[0]}
 
+
+def import_script(path):
+    """The script at path (relative to the repository) imported as a module,
+    for the tests that check a study script's own functions."""
+    import importlib.util
+    name = os.path.splitext(os.path.basename(path))[0]
+    spec = importlib.util.spec_from_file_location(name, os.path.join(ROOT, path))
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module

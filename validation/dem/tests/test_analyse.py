@@ -10,17 +10,19 @@ hand-made cases with known answers:
   column adds sum p_k (mu_k - Table 1 row_k) to Eq. 2.
 - shear_offset_pivot: one cell per (C_i, shear rate), the *_rhoI1000 runs
   left out.
+- contact_fraction_rms: Eqs. 3-5 are exact at C_i = 0 and 1 (p_rr = 1 at
+  C_i = 0, p_ii = 1 at C_i = 1, no NaN), and a bulk slab at C_i = 0 or 1
+  counts in the rms of the measured contact fractions.
 
 Run: /usr/bin/python3 validation/dem/tests/test_analyse.py (exit 1 on a
 failure)."""
 import math
-import os
 import sys
 
 import numpy as np
+from rockice import reference, study
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-import analyse  # noqa: E402
+analyse = study.import_script("validation/dem/analyse.py")
 
 FAIL = []
 
@@ -82,9 +84,9 @@ def shear_case(name, Ci, gd, mu_ii=0.01, rhoI=2500.0):
 def shear_res(c, mu, I, p=(0.25, 0.25, 0.5), Ci=None):
     laws = analyse.shear_laws(c)
     if c["params.Ci"] in (0.0, 1.0):
-        eq2 = analyse.muI(I, *laws["rr" if c["params.Ci"] == 0 else "ii"])
+        eq2 = reference.muI(I, *laws["rr" if c["params.Ci"] == 0 else "ii"])
     else:
-        eq2 = analyse.muI(I, *analyse.mixture_coeffs(*p, laws))
+        eq2 = reference.muI(I, *reference.mixture_law(*p, laws))
     return {"name": c["name"], "n_bulk": 5, "Ci": c["params.Ci"] if Ci is None else Ci, "I": I, "mu": mu,
             "mu_std": 0.001, "mu_eq2": eq2, "p_rr": p[0], "p_ii": p[1], "p_ri": p[2]}
 
@@ -110,8 +112,8 @@ def test_shear_single_phase():
     f = [x.strip() for x in rows[0].split("|")]
     check(abs(float(f[11])) < 1e-4, "mixture = weighted sum of single-phase mu: DEM - it = " + f[11])
     laws = analyse.shear_laws(mix)
-    off = sum(pk * (mus[k] - analyse.muI(I, *laws[k])) for pk, k in zip(p, ("rr", "ii", "ri")))
-    e2 = analyse.muI(I, *analyse.mixture_coeffs(*p, laws))
+    off = sum(pk * (mus[k] - reference.muI(I, *laws[k])) for pk, k in zip(p, ("rr", "ii", "ri")))
+    e2 = reference.muI(I, *reference.mixture_law(*p, laws))
     check(abs(float(f[8]) - (e2 + off)) < 1e-4, "offset-law Eq. 2 = Eq. 2 + sum p_k offset_k: %s vs %.4f" % (
         f[8], e2 + off))
     pv = analyse.shear_offset_pivot(shear, res)
@@ -119,8 +121,36 @@ def test_shear_single_phase():
     check(len(cells) == 1 and ("%+.4f" % (mu_mix - e2)) in cells[0], "pivot cell C_i 0.5, gd 45")
 
 
+def test_contact_probs_at_pure_ends():
+    for R in (0.5, 1.0, 2.0):
+        p0 = analyse.case_contact_probs(np.array([0.0]), R, 0.005)
+        p1 = analyse.case_contact_probs(np.array([1.0]), R, 0.005)
+        check(all(np.isfinite(q[0]) for q in p0 + p1), "R %g: Eqs. 3-5 finite at C_i = 0 and 1" % R)
+        check(tuple(float(q[0]) for q in p0) == (1.0, 0.0, 0.0), "R %g: C_i = 0 gives p_rr = 1" % R)
+        check(tuple(float(q[0]) for q in p1) == (0.0, 1.0, 0.0), "R %g: C_i = 1 gives p_ii = 1" % R)
+    # a mixture case with four bulk slabs: pure rock at the base (C_i = 0),
+    # pure ice at the top (C_i = 1), two mixed slabs in between; measured
+    # contact fractions equal to Eqs. 3-5 except f_rr of the C_i = 0 slab,
+    # 0.1 below its p_rr = 1, so rms(f_rr - p_rr) = sqrt(0.1^2/4) = 0.05
+    R, dS, h = 2.0, 0.005, 0.01
+    z = h * (np.arange(6) + 0.5)
+    C = np.array([0.0, 0.0, 0.3, 0.7, 1.0, 1.0])
+    q = reference.contact_probs(C, *reference.diameters(R, dS))
+    f_rr = q[0].copy()
+    f_rr[1] -= 0.1
+    c = {"params.R": R, "params.dS": dS, "demProfiles.slab_thickness_m": h,
+         "demProfiles.z_bed_m": 0.0, "demProfiles.z_surface_m": 6 * h,
+         "p": {"z": z, "C_i": C, "f_rr": f_rr, "f_ii": q[1], "f_ri": q[2],
+               "mu": np.full(6, 0.4), "P": np.full(6, 100.0)}}
+    check(int(analyse.bulk(c).sum()) == 4, "four bulk slabs, C_i 0 to 1")
+    rms = analyse.contact_fraction_rms(c)
+    check(abs(rms[0] - 0.05) < 1e-12 and rms[1] < 1e-12 and rms[2] < 1e-12,
+          "the C_i = 0 slab counts: rms(f_rr - p_rr) 0.05, the others 0: %s" % rms)
+
+
 if __name__ == "__main__":
     test_creep_chains()
     test_shear_single_phase()
+    test_contact_probs_at_pure_ends()
     print("%d failure(s)" % len(FAIL))
     sys.exit(1 if FAIL else 0)

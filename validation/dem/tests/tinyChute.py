@@ -11,6 +11,7 @@ import sys
 
 import h5py
 import numpy as np
+from rockice import reference, study
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEM = os.path.dirname(HERE)
@@ -94,8 +95,7 @@ with h5py.File(out2, "r") as f:
 # mu and I, contact fractions of the bulk summing to 1, Eq. 2 finite, and the
 # u(z) fit rising with z like the imposed profile; then the whole study runs on
 # the two tiny profiles and reports the shear case as in
-sys.path.insert(0, DEM)
-import analyse  # noqa: E402
+analyse = study.import_script("validation/dem/analyse.py")
 tc = analyse.load(out2)
 # the tiny cell is 6 d thick: keep the slabs at least 1 d from the walls
 sa = analyse.shear_analysis(tc, excl_d=1.0)
@@ -113,8 +113,8 @@ else:
     if abs(sa["p_rr"] + sa["p_ii"] + sa["p_ri"] - 1) > 1e-12:
         fails.append("shear analysis: Eqs. 3-5 probabilities sum to %.15g" % (sa["p_rr"] + sa["p_ii"] + sa["p_ri"]))
     # Eq. 2 bounds: the mixture law lies between the single-phase planar-shear laws at the same I
-    lo = analyse.muI(sa["I_min"], *analyse.TABLE1_SHEAR[0.01])
-    hi = analyse.muI(sa["I_max"], *analyse.TABLE1_SHEAR[0.6])
+    lo = reference.muI(sa["I_min"], *reference.TABLE1_SHEAR[0.01])
+    hi = reference.muI(sa["I_max"], *reference.TABLE1_SHEAR[0.6])
     if not (lo <= sa["mu_eq2"] <= hi):
         fails.append("shear analysis: Eq. 2 mu %.4f outside the single-phase laws [%.4f, %.4f]" % (
             sa["mu_eq2"], lo, hi))
