@@ -25,8 +25,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plotFront import bed_distance, entry, granular_balance, internal_field  # noqa: E402
+from plotFront import bed_distance, entry, granular_balance  # noqa: E402
+from rockice.foam import internal_field  # noqa: E402
 from frontIce import front_fraction  # noqa: E402
 
 MESHES = (("bodyFitted", "body-fitted bed (cell lines along the bed, 0.5 m fillet)"),

@@ -34,8 +34,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plotFront import bed_distance, entry, internal_field, time_folders  # noqa: E402
+from plotFront import bed_distance, entry, time_folders  # noqa: E402
+from rockice.foam import internal_field  # noqa: E402
 
 ALPHA_MIN = 1e-3
 

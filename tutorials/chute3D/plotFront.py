@@ -16,25 +16,12 @@ import argparse
 import math
 import os
 import re
-import sys
 
 import numpy as np
 import matplotlib
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-
-
-def internal_field(path):
-    """internalField of an ascii vol field: (N,) or (N, 3); uniform: a scalar"""
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\((.*?)\n\)\s*;",
-                  text, re.S)
-    if m:
-        vals = np.array([float(v) for v in
-                         m.group(3).replace("(", " ").replace(")", " ").split()])
-        return vals.reshape(int(m.group(2)), 3) if m.group(1) == "vector" else vals
-    m = re.search(r"internalField\s+uniform\s+([^;(]+);", text)
-    return np.array(float(m.group(1)))
+import matplotlib.pyplot as plt  # noqa: E402
+from rockice.foam import internal_field  # noqa: E402
 
 
 def entry(path, key):

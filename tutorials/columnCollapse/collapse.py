@@ -24,6 +24,7 @@ import sys
 
 import numpy as np
 from rockice import foam
+from rockice.runout import quantile, tip_from_deepest
 
 
 def column_dict(case):
@@ -58,25 +59,6 @@ def profile(case, geo, C, t_name):
     return (np.arange(nx) + 0.5) * dx, h
 
 
-def tip(x, h, h_tip):
-    """End of the deposit: from its deepest column down-stream, the first x
-    where h falls through h_tip (linear between column centres), so that a
-    thin film of diluted grains beyond it does not count."""
-    i = int(np.argmax(h))
-    if h[i] < h_tip:
-        return float("nan")
-    while i + 1 < len(h) and h[i + 1] >= h_tip:
-        i += 1
-    if i + 1 >= len(h):
-        return float(x[-1])
-    return float(x[i] + (h[i] - h_tip) / (h[i] - h[i + 1]) * (x[i + 1] - x[i]))
-
-
-def quantile(x, h, q):
-    c = np.cumsum(h)
-    return float(np.interp(q * c[-1], c, x))
-
-
 def measure(case, h_tip=1e-3):
     geo = column_dict(case)
     C = np.asarray(foam.internal_field(os.path.join(case, "0", "C")))
@@ -85,7 +67,7 @@ def measure(case, h_tip=1e-3):
     frames = []
     for t, name in foam.time_folders(case, "alpha.granular"):
         x, h = profile(case, geo, C, name)
-        xt = tip(x, h, h_tip)
+        xt = tip_from_deepest(x, h, h_tip)
         beyond = float(h[x > xt].sum() / h.sum()) if np.isfinite(xt) else float("nan")
         frames.append({"t": t, "x_tip": xt, "x_95": quantile(x, h, 0.95), "x_99": quantile(x, h, 0.99), "h_max": float(h.max()),
                        "beyond_tip": beyond, "h": h.tolist()})

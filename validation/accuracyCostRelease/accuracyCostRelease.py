@@ -31,13 +31,11 @@ import os
 import sys
 import time
 
-from rockice import foam, study
+from rockice import foam, runout, study
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT = HERE  # where the README, results.json and plots go (--out)
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "tutorials", "release2D"))
-import compareRelease  # noqa: E402
 
 SCENES = {"rock": "rel_rock_t30", "ice": "rel_ice_t30", "layered": "rel_layered_C0.5_t30",
           "wellMixed": "rel_mix_R0.7_C0.5_t30"}
@@ -104,14 +102,14 @@ def main():
         if not os.path.exists(dem_path):
             print("%s: no DEM reference %s yet; skipped" % (scene, os.path.relpath(dem_path, ROOT)), flush=True)
             continue
-        dem = dems.setdefault(scene, compareRelease.read_dem(dem_path))
+        dem = dems.setdefault(scene, runout.read_dem_release(dem_path))
         committed = scene_segregation(scene)
         for seg in [committed] if committed == "none" else segs:
             print("%s, %s, segregation %s, %g m cells ..." % (scene, rh, seg, cell), flush=True)
             path, how = run_case(scene, rh, seg, cell, a.work, a.rerun)
             if path is None:
                 continue
-            c = compareRelease.compare(dem, [compareRelease.read_run(path)])
+            c = runout.compare(dem, [runout.read_run(path)])
             r = c["runs"][0]
             run_paths.setdefault(scene, []).append(
                 ("%s%s, %g m" % (rh, "" if seg == "none" else " " + seg, cell), cell, path))
@@ -140,9 +138,9 @@ def plot_scenes(dems, run_paths, cell=0.01):
     out = []
     for scene, runs in sorted(run_paths.items()):
         runs = [r for r in runs if abs(r[1] - cell) < 1e-12] or runs
-        c = compareRelease.compare(dems[scene], [compareRelease.read_run(p) for _, _, p in runs])
+        c = runout.compare(dems[scene], [runout.read_run(p) for _, _, p in runs])
         name = "compare_%s.png" % scene
-        compareRelease.plot(c, [lab for lab, _, _ in runs], os.path.join(OUT, name),
+        runout.plot(c, [lab for lab, _, _ in runs], os.path.join(OUT, name),
                             "%s against DEM %s (run-out %.3f m)" % (scene, SCENES[scene], c["dem"]["runout_m"]))
         out.append(name)
     return out

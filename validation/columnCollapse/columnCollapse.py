@@ -29,19 +29,14 @@ import glob
 import json
 import os
 import shutil
-import sys
 import time
 
 import numpy as np
-from rockice import foam, study
+from rockice import foam, runout, study
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 OUT = HERE  # where the README, results.json and plots go (--out)
 ROOT = os.path.abspath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "tutorials", "columnCollapse"))
-import collapse  # noqa: E402
-sys.path.insert(0, os.path.join(ROOT, "tutorials", "release2D"))
-import compareRelease  # noqa: E402
 
 L0 = 0.06
 
@@ -155,13 +150,13 @@ def read_dem_collapse(path):
 
 def deposit_measures(x, h_solid, L0, phi, tip_depth):
     """Run-out and height of a deposit given as solid depth per column: the
-    tip where the solid depth falls below tip_depth (collapse.tip), the 0.95
+    tip where the solid depth falls below tip_depth (rockice.runout.tip_from_deepest), the 0.95
     and 0.99 volume quantiles, each as (x - L0)/L0, and H_inf/L0 from the
     largest solid depth at the model's phi."""
     x, h = np.asarray(x), np.asarray(h_solid)
-    return {"runout_tip": (collapse.tip(x, h, tip_depth) - L0) / L0,
-            "runout_95": (collapse.quantile(x, h, 0.95) - L0) / L0,
-            "runout_99": (collapse.quantile(x, h, 0.99) - L0) / L0,
+    return {"runout_tip": (runout.tip_from_deepest(x, h, tip_depth) - L0) / L0,
+            "runout_95": (runout.quantile(x, h, 0.95) - L0) / L0,
+            "runout_99": (runout.quantile(x, h, 0.99) - L0) / L0,
             "H_inf_over_L0": float(h.max()) / phi / L0}
 
 
@@ -188,8 +183,8 @@ def dem_comparison(paths, cells, work, rerun, rheologies=("local",)):
             continue
         n = int(round(min(d["x"][-1] + 0.5 * d["bin"], m["x"][-1] + 0.5 * (m["x"][1] - m["x"][0])) / d["bin"]))
         xc = (np.arange(n) + 0.5) * d["bin"]
-        hd = compareRelease.regrid(d["x"], d["h"], d["bin"], n)[0]
-        hc = compareRelease.regrid(np.array(m["x"]), phi * np.array(m["frames"][-1]["h"]), d["bin"], n)[0]
+        hd = runout.regrid(d["x"], d["h"], d["bin"], n)[0]
+        hc = runout.regrid(np.array(m["x"]), phi * np.array(m["frames"][-1]["h"]), d["bin"], n)[0]
         tip_depth = 0.5 * d["dS"]
         md = deposit_measures(xc, hd, d["L0"], phi, tip_depth)
         mc = deposit_measures(xc, hc, d["L0"], phi, tip_depth)

@@ -18,8 +18,8 @@ if out="$($py - "$work" <<'PYEOF'
 import os, sys
 import numpy as np
 root = os.environ["ROCKICE_PROJECT"]
-sys.path.insert(0, os.path.join(root, "validation", "columnCollapse"))
-import columnCollapse as cc
+from rockice import study
+cc = study.import_script("validation/columnCollapse/columnCollapse.py")
 rel = os.path.join(root, "validation", "dem", "data", "releases")
 r = cc.dem_comparison([os.path.join(rel, "col_rock_a1.h5")], [0.01], sys.argv[1], True)
 if len(r) != 1:

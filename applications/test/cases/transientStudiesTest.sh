@@ -22,8 +22,7 @@ then
     if out="$($py - "$work" 2>&1 <<'PYEOF'
 import json, os, sys
 root = os.environ["ROCKICE_PROJECT"]
-sys.path.insert(0, os.path.join(root, "tutorials", "release2D"))
-import compareRelease as cr
+from rockice import runout
 w = sys.argv[1]
 res = json.load(open(os.path.join(w, "acrOut", "results.json")))
 readme = open(os.path.join(w, "acrOut", "README.md")).read()
@@ -38,9 +37,9 @@ print(("PASS" if len(rows) >= 3 and len(plots) == 3 else "FAIL")
 worst = 0.0
 for r in res:
     name = "%s_local_0.02" % r["scene"] + ("_none" if r["scene"] == "wellMixed" and r["segregation"] == "none" else "")
-    run = cr.read_run(os.path.join(w, "acr", name, "release2D", r["scene"], "release.json"))
-    dem = cr.read_dem(os.path.join(root, "validation", "dem", "data", "releases", r["dem"] + ".h5"))
-    c = cr.compare(dem, [run])["runs"][0]
+    run = runout.read_run(os.path.join(w, "acr", name, "release2D", r["scene"], "release.json"))
+    dem = runout.read_dem_release(os.path.join(root, "validation", "dem", "data", "releases", r["dem"] + ".h5"))
+    c = runout.compare(dem, [run])["runs"][0]
     worst = max(worst, abs(c["runout_err_rel"] - r["runout_err"]), abs(c["front_rms_rel_flowing"] - r["front_rms_flowing"]),
                 abs(c["deposit_L2_rel"] - r["deposit_L2"]))
 print(("PASS" if worst < 1e-12 else "FAIL") + f" the study's errors are compareRelease.py's on each run (largest difference {worst:.1e})")
