@@ -28,7 +28,8 @@ import sys
 import numpy as np
 import matplotlib
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt
+import matplotlib.pyplot as plt  # noqa: E402
+from rockice.reference import inertial_number  # noqa: E402
 
 
 def foam_entry(path, key):
@@ -127,7 +128,6 @@ def main():
 
     tcol, col = read_column(case, args.time)
     z = col["z"]
-    alpha = col["alpha.granular"]
     layer = z < H
     u = col["U_0"]
 
@@ -144,7 +144,7 @@ def main():
         grain = sub_dict(props, species)
         d = float(re.search(r"\bd\s+([-\d.eE+]+)", grain).group(1))
         phi = float(foam_entry(props, "phi"))
-        I = I0*(math.tan(theta) - mu1)/(mu2 - math.tan(theta))
+        I = inertial_number(math.tan(theta), mu1, mu2, I0)
         def bagnold(zz):
             return (2/3)*(I/d)*math.sqrt(phi*g*math.cos(theta))*(
                 H**1.5 - np.maximum(H - zz, 0)**1.5)
