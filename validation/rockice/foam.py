@@ -1,7 +1,8 @@
 """OpenFOAM files read and written by the project's scripts and tests:
 ascii fields (internalField), the time folders of a case, a solver log's
-steps and execution time, fieldMinMax output, and the 'key value;' entries
-of case dictionaries (system/releaseGeometry, columnDict, ...)."""
+steps and execution time, fieldMinMax output, the comma-separated tables of
+the project's applications and function objects, and the 'key value;'
+entries of case dictionaries (system/releaseGeometry, columnDict, ...)."""
 import math
 import os
 import re
@@ -144,3 +145,13 @@ def min_max_history(folder, name):
                 p = re.sub(r"\([^)]*\)", " ", line).split()
                 lo, hi, n = min(lo, float(p[2])), max(hi, float(p[3] if len(p) == 4 else p[4])), n + 1
     return (lo, hi, n) if n else None
+
+
+def read_csv(path):
+    """A comma-separated table with a header row (ngfColumn's and
+    segregatingColumn's profile.csv and timeseries.csv, the column sets of
+    rockIceFoam), '#' lines and blank lines skipped: column name -> array."""
+    lines = [l for l in open(path) if not l.startswith("#")]
+    names = lines[0].strip().split(",")
+    data = np.array([[float(x) for x in l.strip().split(",")] for l in lines[1:] if l.strip()])
+    return {n: data[:, k] for k, n in enumerate(names)}

@@ -15,6 +15,8 @@ import time
 
 import numpy as np
 
+from rockice.foam import read_csv
+
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 LAMBDA = 0.4
 PHI_PAPER = 0.6
@@ -102,13 +104,6 @@ nonLocalCoeffs {{ lambda {LAMBDA}; }}
 """
 
 
-def _read_csv(path):
-    rows = [r for r in open(path) if not r.startswith("#")]
-    keys = rows[0].strip().split(",")
-    data = np.array([[float(x) for x in r.strip().split(",")] for r in rows[1:]])
-    return {k: data[:, i] for i, k in enumerate(keys)}
-
-
 def run_ngf(path, repeats=1, process_repeats=0):
     """Run ngfColumn on a case: writes the profile, returns status, the
     in-process solve time (median of `repeats` solves, -benchmark), the
@@ -145,7 +140,7 @@ def run_ngf(path, repeats=1, process_repeats=0):
     else:
         res["process_s"] = t_proc
     if res["status"] != "noSteadyState":
-        res["profile"] = _read_csv(os.path.join(path, "postProcessing", "ngfColumn", "profile.csv"))
+        res["profile"] = read_csv(os.path.join(path, "postProcessing", "ngfColumn", "profile.csv"))
     return res
 
 
@@ -250,7 +245,7 @@ def run_chute2D(case, laws, model, workdir, cells=40, end_time=30.0, max_dt=0.02
         return {"status": "error", "message": "rockIceFoam: " + (r.stdout + r.stderr)[-1500:]}, ""
     col = os.path.join(d, "postProcessing", "column")
     last = max(os.listdir(col), key=float)
-    U = _read_csv(os.path.join(col, last, "column_U.csv"))
+    U = read_csv(os.path.join(col, last, "column_U.csv"))
     zc, u = U["z"], U["U_0"]
     keep = zc < case.H
     prof = {"z": np.concatenate([[0.0], zc[keep], [case.H]]),
@@ -258,7 +253,7 @@ def run_chute2D(case, laws, model, workdir, cells=40, end_time=30.0, max_dt=0.02
     alpha = float("nan"), float("nan")
     for f in os.listdir(os.path.join(col, last)):
         if "alpha.granular" in f:
-            A = _read_csv(os.path.join(col, last, f))
+            A = read_csv(os.path.join(col, last, f))
             a = A["alpha.granular"][A["z"] < case.H]
             alpha = float(a.min()), float(a.max())
     prof["zOverH"] = prof["z"]/case.H

@@ -52,7 +52,8 @@ def contact_probs(Ci, d_r, d_i):
     wr, wi = (1 - Ci)/d_r**2, Ci/d_i**2
     pi_ = wi/(wr + wi)
     pr = 1 - pi_
-    return pr**2, pi_**2, 1 - pr**2 - pi_**2
+    p_rr, p_ii = pr*pr, pi_*pi_
+    return p_rr, p_ii, 1 - p_ii - p_rr
 
 
 def diameters(R, d_small):

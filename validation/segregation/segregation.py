@@ -45,6 +45,7 @@ import numpy as np
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from rockice.foam import read_csv  # noqa: E402
 from rockice.metrics import rmsle_theil  # noqa: E402
 from rockice.reference import ice_segregation_length, table1_law  # noqa: E402
 
@@ -171,13 +172,6 @@ segregation
 }}
 """)
     return d
-
-
-def read_csv(path):
-    lines = [l for l in open(path) if not l.startswith("#")]
-    names = lines[0].strip().split(",")
-    data = np.array([[float(x) for x in l.split(",")] for l in lines[1:] if l.strip()])
-    return {n: data[:, k] for k, n in enumerate(names)}
 
 
 def run_model(case, tmp, closure, nCells):
