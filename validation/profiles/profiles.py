@@ -164,8 +164,7 @@ def creeping(case, rows):
             continue
         laws = r0[0]["laws"]
         C = case.p["C_i"][case.layers]
-        prr, pii, pri = reference.contact_probs(C, case.d_r, case.d_i)
-        mu1 = prr*laws["rr"][0] + pii*laws["ii"][0] + pri*laws["ri"][0]
+        mu1 = reference.mixture_law(*reference.contact_probs(C, case.d_r, case.d_i), laws)[0]
         creep = math.tan(math.radians(case.theta)) <= mu1
         if not creep.any():
             out[cset] = {"n": 0}
