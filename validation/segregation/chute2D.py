@@ -42,6 +42,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 import segregation as seg  # noqa: E402  (this folder's study module)
 from rockice import foam, study  # noqa: E402
+from rockice.reference import table1_law  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.join(study.ROOT, "validation", "dem", "data")
@@ -73,7 +74,7 @@ def build(case, closure, top_dir, cells):
     text = re.sub(r"(ice\s*\{\s*d\s+)[^;]+;(\s*rho\s+)[^;]+;",
                   lambda m: f"{m.group(1)}{di:.10g};{m.group(2)}{case['rhoI']:.10g};", text, count=1)
     for key, mu in (("rockRock", case["mu_rr"]), ("iceIce", case["mu_ii"]), ("rockIce", case["mu_ri"])):
-        m1, m2, i0 = seg.law(mu)
+        m1, m2, i0 = table1_law(mu)
         text, n = re.subn(r"(%s\s*\{)[^}]*\}" % key,
                           lambda m: f"{m.group(1)} mu1 {m1}; mu2 {m2}; I0 {i0}; }}", text, count=1)
         assert n == 1, key
