@@ -31,7 +31,6 @@ import json
 import math
 import os
 import re
-import subprocess
 import time
 
 import numpy as np
