@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace granularCore
@@ -49,14 +50,17 @@ void solveTridiagonal(tridiagonalSystem& s, Eigen::Ref<Eigen::VectorXd> x)
     c.resize(n);
     d.resize(n);
 
-    // Forward elimination
-    c(0) = n > 1 ? s.upper(0)/s.diag(0) : 0;
-    d(0) = s.rhs(0)/s.diag(0);
+    // Forward elimination (one division per row)
+    {
+        const double r = 1/s.diag(0);
+        c(0) = n > 1 ? s.upper(0)*r : 0;
+        d(0) = s.rhs(0)*r;
+    }
     for (Eigen::Index i = 1; i < n; ++i)
     {
-        const double m = s.diag(i) - s.lower(i)*c(i-1);
-        c(i) = i + 1 < n ? s.upper(i)/m : 0;
-        d(i) = (s.rhs(i) - s.lower(i)*d(i-1))/m;
+        const double r = 1/(s.diag(i) - s.lower(i)*c(i-1));
+        c(i) = i + 1 < n ? s.upper(i)*r : 0;
+        d(i) = (s.rhs(i) - s.lower(i)*d(i-1))*r;
     }
 
     // Back substitution
@@ -99,6 +103,210 @@ inclinedColumn::inclinedColumn
                 "must be > 0 through the layer, got a minimum of "
               + std::to_string(lo)
             );
+        }
+    }
+    tabulate();
+}
+
+
+int inclinedColumn::materialOf(double Ci)
+{
+    // The last few entries cover uniform and step profiles, whose few
+    // values recur from node to piece
+    const int n = int(materials_.size());
+    for (int m = n - 1; m >= 0 && m >= n - 4; --m)
+    {
+        if (materials_[m].Ci == Ci)
+        {
+            return m;
+        }
+    }
+    materials_.push_back
+    (
+        {Ci, mixture_.diameter(Ci), mixture_.density(Ci), mixture_.law(Ci)}
+    );
+    return n;
+}
+
+
+void inclinedColumn::tabulate()
+{
+    const int N = settings_.nCells;
+    const double H = settings_.H;
+    const bool lithostatic =
+        settings_.pressure == columnSettings::pressureModel::lithostatic;
+    const double inf = std::numeric_limits<double>::infinity();
+
+    materials_.clear();
+    nodes(z_);
+
+    // W = P/pg of a point of grain density rho (the pressure model without
+    // its slope factor, >= 0)
+    auto pointW = [&](double z, double rho)
+    {
+        const double W =
+            lithostatic
+          ? weight(z, H)
+          : solidFraction(z)*rho*(H - z);
+        return W > 0 ? W : 0;
+    };
+
+    // Nodes, from the free surface down so that the lithostatic W
+    // accumulates cell by cell; C_i from above, except at the surface
+    nodeMat_.resize(N + 1);
+    nodeW_.resize(N + 1);
+    nodeSqrtW_.resize(N + 1);
+    nodeIScale_.resize(N + 1);
+    minMu1_ = inf;
+    minMu2_ = inf;
+    for (int j = N; j >= 0; --j)
+    {
+        const double zj = z_(j);
+        const double Ci =
+            j < N
+          ? concentration_.valueAbove(zj)
+          : concentration_.valueBelow(H);
+        const int mi = materialOf(Ci);
+        const material& m = materials_[mi];
+        nodeMat_[j] = mi;
+        double W =
+            lithostatic
+          ? (j == N ? 0 : nodeW_(j+1) + weight(zj, z_(j+1)))
+          : solidFraction(zj)*m.rho*(H - zj);
+        W = W > 0 ? W : 0;
+        nodeW_(j) = W;
+        nodeSqrtW_(j) = std::sqrt(W);
+
+        // I = gammaDot d sqrt(rho/P); at the free surface (P = 0) at the
+        // centre of the top half-cell
+        if (j == N)
+        {
+            W = pointW(H - 0.25*(H - z_(N-1)), m.rho);
+        }
+        nodeIScale_(j) = W > 0 ? m.d*std::sqrt(m.rho/W) : 0;
+
+        minMu1_ = std::min(minMu1_, m.law.mu1);
+        minMu2_ = std::min(minMu2_, m.law.mu2);
+    }
+
+    // Both sides of every step inside the layer
+    stepMu2_.clear();
+    for (const double zb : steps_)
+    {
+        for
+        (
+            const double Ci :
+            {concentration_.valueBelow(zb), concentration_.valueAbove(zb)}
+        )
+        {
+            const muILaw law = mixture_.law(Ci);
+            minMu1_ = std::min(minMu1_, law.mu1);
+            minMu2_ = std::min(minMu2_, law.mu2);
+            stepMu2_.emplace_back(zb, law.mu2);
+        }
+    }
+
+    pieces_.clear();
+    pieceEnd_.clear();
+    uPoints_.clear();
+    uEnd_.clear();
+    invH_.resize(N);
+    for (int j = 0; j < N; ++j)
+    {
+        invH_(j) = 1/(z_(j+1) - z_(j));
+    }
+
+    if (settings_.lambda > 0)
+    {
+        pieces_.reserve(2*N + 2*steps_.size());
+        pieceEnd_.reserve(N);
+
+        // Pieces of the NGF dual cells. Unknowns: nodes 1..N (G(0)
+        // imposed) or 0..N (zero gradient at the base: node 0 carries its
+        // half cell). Marching down from the free surface, the lithostatic
+        // W accumulates piece by piece: W(p) = W(q) + int_p^q rho.
+        const int o =
+            settings_.base == columnSettings::baseFluidity::zeroGradient
+          ? 1 : 0;
+        const std::vector<double>& steps = steps_;
+        std::ptrdiff_t ib = std::ptrdiff_t(steps.size()) - 1;
+        double Wq = 0;
+        double q = H;
+
+        // The pieces of [lo, q] for unknown i (i < 0: the base node, whose
+        // G(0) is imposed: only W accumulates). On a piece C_i is taken at
+        // the midpoint and G_loc ~ sqrt(W) is integrated exactly for a
+        // linear W: the mean of sqrt(W) over [p, q] is
+        // (2/3)(a^2 + ab + b^2)/(a + b) with a = sqrt(W(p)), b = sqrt(W(q)).
+        auto addHalfCell = [&](double lo, int i)
+        {
+            while (q > lo)
+            {
+                while (ib >= 0 && steps[ib] >= q)
+                {
+                    --ib;
+                }
+                const double p = (ib >= 0 && steps[ib] > lo) ? steps[ib] : lo;
+                const int mi = materialOf(concentration_.value(0.5*(p + q)));
+                const double rho = materials_[mi].rho;
+
+                double Wp;
+                if (lithostatic)
+                {
+                    Wp = Wq + weight(p, q);
+                }
+                else
+                {
+                    Wp = solidFraction(p)*rho*(H - p);
+                    Wq = solidFraction(q)*rho*(H - q);
+                }
+                const double a = std::sqrt(Wp > 0 ? Wp : 0);
+                const double b = std::sqrt(Wq > 0 ? Wq : 0);
+                const double meanSqrtW =
+                    a + b > 0 ? (2.0/3.0)*(a*a + a*b + b*b)/(a + b) : 0;
+                if (i >= 0)
+                {
+                    pieces_.push_back({i, mi, q - p, meanSqrtW});
+                }
+                q = p;
+                Wq = Wp;
+            }
+        };
+
+        for (int j = N - 1; j >= 0; --j)
+        {
+            const double m = 0.5*(z_(j) + z_(j+1));
+            addHalfCell(m, j + o);
+            addHalfCell(z_(j), j - 1 + o);
+            pieceEnd_.push_back(int(pieces_.size()));
+        }
+    }
+    else
+    {
+        // Local model: the trapezoids of u, with one-sided values at each
+        // step inside a cell; the points come in pairs (the ends of one
+        // trapezoid)
+        auto add = [&](double z, double Ci)
+        {
+            const int mi = materialOf(Ci);
+            uPoints_.push_back
+            (
+                {z, std::sqrt(pointW(z, materials_[mi].rho)), mi}
+            );
+        };
+        uPoints_.reserve(2*N + 2*steps_.size());
+        uEnd_.reserve(N);
+        for (int j = 0; j < N; ++j)
+        {
+            const double a = z_(j), b = z_(j+1);
+            add(a, concentration_.valueAbove(a));
+            for (const double zb : concentration_.breakpoints(a, b))
+            {
+                add(zb, concentration_.valueBelow(zb));
+                add(zb, concentration_.valueAbove(zb));
+            }
+            add(b, concentration_.valueBelow(b));
+            uEnd_.push_back(int(uPoints_.size()));
         }
     }
 }
@@ -240,103 +448,63 @@ double inclinedColumn::baseLocalFluidity() const
 }
 
 
+void inclinedColumn::assemble(tridiagonalSystem& sys, double G0) const
+{
+    Eigen::VectorXd k, kf;
+    assemble(sys, G0, k, kf);
+}
+
+
 void inclinedColumn::assemble
 (
-    const Eigen::VectorXd& z,
     tridiagonalSystem& sys,
-    double G0
+    double G0,
+    Eigen::VectorXd& k,
+    Eigen::VectorXd& kf
 ) const
 {
     const int N = settings_.nCells;
-    // Unknowns: nodes 1..N (G(0) imposed) or 0..N (zero gradient at the
-    // base: node 0 carries its half cell and no flux through z = 0)
     const int o =
         settings_.base == columnSettings::baseFluidity::zeroGradient ? 1 : 0;
     const int Nu = N + o;
-    const double lambda = settings_.lambda;
-    const bool lithostatic =
-        settings_.pressure == columnSettings::pressureModel::lithostatic;
 
     sys.lower.setZero(Nu);
     sys.diag.setZero(Nu);
     sys.upper.setZero(Nu);
     sys.rhs.setZero(Nu);
 
-    // Coefficients of the last concentration seen: uniform and step
-    // profiles have one or two values, so the mixture law is evaluated
-    // once per value rather than once per piece
-    double lastCi = -1, rho = 0, d = 0, k = 0, f = 0;
-    auto coefficients = [&](double Ci)
+    // Per C_i value: 1/xi^2 (Eq. 9) and (1/xi^2) G_loc/sqrt(W) (Eq. 8)
+    const double sqrtPg = std::sqrt(pg_);
+    const Eigen::Index nMat = Eigen::Index(materials_.size());
+    k.resize(nMat);
+    kf.resize(nMat);
+    for (Eigen::Index m = 0; m < nMat; ++m)
     {
-        if (Ci != lastCi)
+        const material& mat = materials_[m];
+        k(m) = inverseXiSquared(mu_, mat.law.mu1, settings_.lambda, mat.d);
+        kf(m) = k(m)*localFluidity(mu_, 1, mat.rho, mat.d, mat.law)*sqrtPg;
+    }
+
+    // Cell by cell from the free surface: int (1/xi^2) and
+    // int (1/xi^2) G_loc over the pieces of the two half cells, then the
+    // flux terms. Free surface: zero gradient, no flux through z = H;
+    // zeroGradient base: no flux through z = 0 (natural condition).
+    const piece* pc = pieces_.data();
+    for (int c = 0; c < N; ++c)
+    {
+        const piece* end = pieces_.data() + pieceEnd_[c];
+        for (; pc != end; ++pc)
         {
-            lastCi = Ci;
-            d = mixture_.diameter(Ci);
-            rho = mixture_.density(Ci);
-            const muILaw law = mixture_.law(Ci);
-            k = inverseXiSquared(mu_, law.mu1, lambda, d);
-            f = localFluidity(mu_, 1, rho, d, law);   // G_loc/sqrt(P)
+            const double km = k(pc->mat);
+            sys.diag(pc->unknown) += km*pc->len;
+            sys.rhs(pc->unknown) += kf(pc->mat)*pc->meanSqrtW*pc->len;
         }
-    };
-
-    // March down from the free surface so that the lithostatic pressure is
-    // accumulated piece by piece: P(p) = P(q) + phi g cos(theta) int_p^q rho
-    const std::vector<double>& steps = steps_;
-    std::ptrdiff_t ib = std::ptrdiff_t(steps.size()) - 1;  // highest step below q
-    double Pq = 0;     // pressure at the current upper end
-    double q = settings_.H;
-
-    // Add int (1/xi^2) and int (1/xi^2) G_loc over [lo, q] to unknown i
-    // (i < 0: the base node, whose G(0) is imposed), pieces split at steps.
-    // On a piece C_i is taken at the midpoint and G_loc ~ sqrt(P) is
-    // integrated exactly for a linear P: the mean of sqrt(P) over [p, q]
-    // is (2/3)(a^3 - b^3)/(a^2 - b^2) with a = sqrt(P(p)), b = sqrt(P(q)).
-    auto addHalfCell = [&](double lo, int i)
-    {
-        while (q > lo)
-        {
-            while (ib >= 0 && steps[ib] >= q)
-            {
-                --ib;
-            }
-            const double p = (ib >= 0 && steps[ib] > lo) ? steps[ib] : lo;
-            coefficients(concentration_.value(0.5*(p + q)));
-
-            double Pp;
-            if (lithostatic)
-            {
-                Pp = Pq + pg_*weight(p, q);
-            }
-            else
-            {
-                Pp = pg_*solidFraction(p)*rho*(settings_.H - p);
-                Pq = pg_*solidFraction(q)*rho*(settings_.H - q);
-            }
-            const double a = std::sqrt(Pp), b = std::sqrt(Pq);
-            const double meanSqrtP =
-                a + b > 0 ? (2.0/3.0)*(a*a + a*b + b*b)/(a + b) : 0;
-            if (i >= 0)
-            {
-                const double len = q - p;
-                sys.diag(i) += k*len;
-                sys.rhs(i) += k*f*meanSqrtP*len;
-            }
-            q = p;
-            Pq = Pp;
-        }
-    };
-
-    for (int j = N - 1; j >= 0; --j)
-    {
-        const double invH = 1/(z(j+1) - z(j));
-        const double m = 0.5*(z(j) + z(j+1));
 
         // Node j+1 is unknown j + o; node 0 is unknown 0 (zero gradient)
         // or carries the imposed G0
+        const int j = N - 1 - c;
         const int a = j - 1 + o, b = j + o;
-        addHalfCell(m, b);
-        addHalfCell(z(j), a);
-
+        const double invH = invH_(j);
         sys.diag(b) += invH;
         if (a >= 0)
         {
@@ -350,8 +518,6 @@ void inclinedColumn::assemble
             sys.rhs(b) += invH*G0;
         }
     }
-    // zeroGradient: no flux term at z = 0 (natural condition)
-    // Free surface: zero gradient, no flux through z = H
 }
 
 
@@ -361,11 +527,20 @@ void inclinedColumn::solve(columnResult& r) const
     const double H = settings_.H;
     const double mu = mu_;
 
-    nodes(r.z);
+    // Node values from the tables
+    r.z = z_;
     r.Ci.resize(N + 1);
     r.P.resize(N + 1);
     r.mu1.resize(N + 1);
     r.mu2.resize(N + 1);
+    for (int j = 0; j <= N; ++j)
+    {
+        const material& m = materials_[nodeMat_[j]];
+        r.Ci(j) = m.Ci;
+        r.mu1(j) = m.law.mu1;
+        r.mu2(j) = m.law.mu2;
+    }
+    r.P = pg_*nodeW_;
     r.G.setZero(N + 1);
     r.gammaDot.setZero(N + 1);
     r.I.setZero(N + 1);
@@ -373,73 +548,26 @@ void inclinedColumn::solve(columnResult& r) const
     r.status = columnStatus::flowing;
     r.zNoSteadyState = 0;
 
-    bool flowingSomewhere = false;
-    bool accelerating = false;
-    double zAccel = H;
-
-    auto check = [&](double z, const pointState& s)
-    {
-        if (mu > s.law.mu1)
-        {
-            flowingSomewhere = true;
-        }
-        if (mu >= s.law.mu2 && z < zAccel)
-        {
-            accelerating = true;
-            zAccel = z;
-        }
-    };
-
-    // Node values (C_i from above, except at the surface), from the free
-    // surface down so that the lithostatic pressure accumulates cell by
-    // cell; the mixture law is re-evaluated only where C_i changes
-    const bool lithostatic =
-        settings_.pressure == columnSettings::pressureModel::lithostatic;
-    double lastCi = -1;
-    muILaw law;
-    for (int j = N; j >= 0; --j)
-    {
-        const double zj = r.z(j);
-        const double Ci =
-            j < N
-          ? concentration_.valueAbove(zj)
-          : concentration_.valueBelow(H);
-        if (Ci != lastCi)
-        {
-            lastCi = Ci;
-            law = mixture_.law(Ci);
-        }
-        r.Ci(j) = Ci;
-        r.mu1(j) = law.mu1;
-        r.mu2(j) = law.mu2;
-        if (lithostatic)
-        {
-            r.P(j) = j == N ? 0 : r.P(j+1) + pg_*weight(zj, r.z(j+1));
-        }
-        else
-        {
-            r.P(j) = pg_*solidFraction(zj)*mixture_.density(Ci)*(H - zj);
-        }
-        if (mu > law.mu1)
-        {
-            flowingSomewhere = true;
-        }
-        if (mu >= law.mu2)
-        {
-            accelerating = true;
-            zAccel = zj;
-        }
-    }
-    // Both sides of every step inside the layer
-    for (double zb : steps_)
-    {
-        check(zb, at(zb, concentration_.valueBelow(zb)));
-        check(zb, at(zb, concentration_.valueAbove(zb)));
-    }
-
     std::ostringstream msg;
-    if (accelerating)
+    if (mu >= minMu2_)
     {
+        // The lowest height where mu >= mu2bar: a node or a step side
+        double zAccel = H;
+        for (int j = 0; j <= N; ++j)
+        {
+            if (mu >= r.mu2(j))
+            {
+                zAccel = r.z(j);
+                break;
+            }
+        }
+        for (const auto& zm : stepMu2_)
+        {
+            if (mu >= zm.second && zm.first < zAccel)
+            {
+                zAccel = zm.first;
+            }
+        }
         r.status = columnStatus::noSteadyState;
         r.zNoSteadyState = zAccel;
         msg << "no steady state: tan(theta) = " << mu
@@ -448,7 +576,7 @@ void inclinedColumn::solve(columnResult& r) const
         r.message = msg.str();
         return;
     }
-    if (!flowingSomewhere)
+    if (!(mu > minMu1_))
     {
         r.status = columnStatus::staticLayer;
         msg << "static layer: tan(theta) = " << mu
@@ -463,19 +591,19 @@ void inclinedColumn::solve(columnResult& r) const
         switch (settings_.base)
         {
             case columnSettings::baseFluidity::zeroGradient:
-                assemble(r.z, r.system);
+                assemble(r.system, 0, r.coeffA, r.coeffB);
                 solveTridiagonal(r.system, r.G);
                 break;
             case columnSettings::baseFluidity::local:
             {
                 const double G0 = baseLocalFluidity();
-                assemble(r.z, r.system, G0);
+                assemble(r.system, G0, r.coeffA, r.coeffB);
                 solveTridiagonal(r.system, r.G.tail(N));
                 r.G(0) = G0;
                 break;
             }
             default:
-                assemble(r.z, r.system);
+                assemble(r.system, 0, r.coeffA, r.coeffB);
                 solveTridiagonal(r.system, r.G.tail(N));
                 r.G(0) = 0;
         }
@@ -486,49 +614,42 @@ void inclinedColumn::solve(columnResult& r) const
     }
     else
     {
-        // Local mu(I): G = G_loc pointwise; u by the trapezoid rule on the
-        // mesh refined by the steps, with one-sided values at each step
-        auto Gloc = [&](double z, double Ci)
+        // Local mu(I): G = G_loc pointwise (Eq. 8, G_loc/sqrt(W) per C_i
+        // value); u by the trapezoid rule on the mesh refined by the steps,
+        // with one-sided values at each step
+        const double sqrtPg = std::sqrt(pg_);
+        const Eigen::Index nMat = Eigen::Index(materials_.size());
+        Eigen::VectorXd& f = r.coeffA;
+        f.resize(nMat);
+        for (Eigen::Index m = 0; m < nMat; ++m)
         {
-            const pointState s = at(z, Ci);
-            return localFluidity(mu, s.P, s.rho, s.d, s.law);
-        };
+            const material& mat = materials_[m];
+            f(m) = localFluidity(mu, 1, mat.rho, mat.d, mat.law)*sqrtPg;
+        }
         for (int j = 0; j <= N; ++j)
         {
-            r.G(j) = Gloc(r.z(j), r.Ci(j));
+            r.G(j) = f(nodeMat_[j])*nodeSqrtW_(j);
         }
+        const uPoint* pt = uPoints_.data();
         for (int j = 0; j < N; ++j)
         {
-            const double a = r.z(j), b = r.z(j+1);
-            double p = a;
-            double Gp = Gloc(a, concentration_.valueAbove(a));
+            const uPoint* end = uPoints_.data() + uEnd_[j];
             double du = 0;
-            for (double zb : concentration_.breakpoints(a, b))
+            for (; pt != end; pt += 2)
             {
-                du += 0.5*(Gp + Gloc(zb, concentration_.valueBelow(zb)))*(zb - p);
-                p = zb;
-                Gp = Gloc(zb, concentration_.valueAbove(zb));
+                const double Gp = f(pt[0].mat)*pt[0].sqrtW;
+                const double Gq = f(pt[1].mat)*pt[1].sqrtW;
+                du += 0.5*(Gp + Gq)*(pt[1].z - pt[0].z);
             }
-            du += 0.5*(Gp + Gloc(b, concentration_.valueBelow(b)))*(b - p);
             r.u(j+1) = r.u(j) + mu*du;
         }
     }
 
-    // Shear rate (Eq. 6) and inertial number at the nodes. At the free
-    // surface P = 0: I there is taken at the centre of the top half-cell.
-    for (int j = 0; j <= N; ++j)
-    {
-        r.gammaDot(j) = mu*r.G(j);
-        const double d = mixture_.diameter(r.Ci(j));
-        const double rho = mixture_.density(r.Ci(j));
-        double P = r.P(j);
-        if (j == N)
-        {
-            const double zc = H - 0.25*(H - r.z(N-1));
-            P = at(zc, r.Ci(j)).P;
-        }
-        r.I(j) = P > 0 ? r.gammaDot(j)*d*std::sqrt(rho/P) : 0;
-    }
+    // Shear rate (Eq. 6) and inertial number I = gammaDot d sqrt(rho/P) at
+    // the nodes (at the free surface, at the centre of the top half-cell)
+    const double invSqrtPg = 1/std::sqrt(pg_);
+    r.gammaDot = mu*r.G;
+    r.I = (invSqrtPg*r.gammaDot).cwiseProduct(nodeIScale_);
 
     msg << "flowing: surface velocity " << r.u(N) << " m/s";
     r.message = msg.str();

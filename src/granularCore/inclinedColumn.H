@@ -45,6 +45,16 @@ Description
     vectors; u is integrated with the trapezoid rule, piecewise across
     breakpoints for the local model whose G jumps at a step.
 
+    Everything that depends only on the mesh, the material and C_i(z) (not
+    on tan(theta) or lambda) is tabulated once, at construction: the node
+    heights, the pieces of every dual cell with their length, the mean of
+    sqrt(W) (W = P/(phi g cos(theta)), the pressure without its slope
+    factor) and an index into the distinct C_i values (with d, rho and the
+    mixture law of each). A solve then evaluates Eqs. 8 and 9 once per
+    distinct C_i value, assembles the system by multiply-adds over the
+    pieces and runs the Thomas algorithm: no profile look-up, pressure
+    integral or allocation per cell.
+
     The mesh is uniform (default) or graded towards the free surface with
     z = H (1 - (1 - s)^2), s uniform. In the local model G = G_loc ~
     sqrt(H - z) near the surface, which limits the trapezoid rule for u to
@@ -65,6 +75,7 @@ Description
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace granularCore
@@ -133,9 +144,11 @@ struct columnResult
     //- Node values, base (index 0) to free surface (index N)
     Eigen::VectorXd z, Ci, P, mu1, mu2, G, gammaDot, I, u;
 
-    //- Workspace of the NGF solve (reused: a repeated solve of the same
-    //  size allocates nothing)
+    //- Workspace of the solve (reused: a repeated solve of the same size
+    //  allocates nothing): the NGF system and two coefficients per
+    //  distinct C_i value
     tridiagonalSystem system;
+    Eigen::VectorXd coeffA, coeffB;
 };
 
 
@@ -157,6 +170,65 @@ class inclinedColumn
 
     //- Concentration steps strictly inside the layer, ascending
     std::vector<double> steps_;
+
+    // Tables of the mesh and the material (independent of theta, lambda)
+
+    //- One C_i value: its diameter, density and mixture law
+    struct material
+    {
+        double Ci, d, rho;
+        muILaw law;
+    };
+
+    //- One piece of a dual cell (between the cell's ends, its midpoint and
+    //  the concentration steps): the unknown it adds to, its length, the
+    //  mean of sqrt(W) over it and its material
+    struct piece
+    {
+        int unknown;
+        int mat;
+        double len, meanSqrtW;
+    };
+
+    //- One end of a trapezoid of the local model's u (node or step side)
+    struct uPoint
+    {
+        double z, sqrtW;
+        int mat;
+    };
+
+    std::vector<material> materials_;
+
+    //- Node heights; per node: material (C_i from above, below at the
+    //  surface), W and d sqrt(rho/W) (0 where W = 0; at the surface W is
+    //  taken at the centre of the top half-cell)
+    Eigen::VectorXd z_, nodeW_, nodeSqrtW_, nodeIScale_;
+    std::vector<int> nodeMat_;
+
+    //- Pieces of the NGF assembly, cell by cell from the free surface
+    //  down (cell N-1-k owns pieces [pieceEnd_[k-1], pieceEnd_[k])), and
+    //  1/(z_{j+1} - z_j) per cell
+    std::vector<piece> pieces_;
+    std::vector<int> pieceEnd_;
+    Eigen::VectorXd invH_;
+
+    //- Trapezoid ends of the local u, cell by cell from the base (cell j
+    //  has the points [uEnd_[j-1], uEnd_[j]))
+    std::vector<uPoint> uPoints_;
+    std::vector<int> uEnd_;
+
+    //- Smallest mu1bar and mu2bar over the nodes and both sides of every
+    //  step, and the step sides (height, mu2bar) for the lowest-acceleration
+    //  search
+    double minMu1_, minMu2_;
+    std::vector<std::pair<double, double>> stepMu2_;
+
+    //- Index of the material of C_i (a new entry unless C_i equals the
+    //  last one added)
+    int materialOf(double Ci);
+
+    //- Build the tables
+    void tabulate();
 
     //- Quantities at one point of the layer
     struct pointState
@@ -207,14 +279,24 @@ public:
         return z;
     }
 
-    //- Assemble the NGF system (exposed for verification). G0 is the
-    //  imposed base value (zero or local base), unused for zeroGradient.
+    //- Assemble the NGF system on nodes() (exposed for verification). G0
+    //  is the imposed base value (zero or local base), unused for
+    //  zeroGradient.
+    void assemble(tridiagonalSystem& sys, double G0 = 0) const;
+
+private:
+
+    //- assemble with the per-C_i coefficient workspace k, kf
     void assemble
     (
-        const Eigen::VectorXd& z,
         tridiagonalSystem& sys,
-        double G0 = 0
+        double G0,
+        Eigen::VectorXd& k,
+        Eigen::VectorXd& kf
     ) const;
+
+public:
+
 
     //- The local fluidity G_loc at the base (z = 0), Eq. 8
     double baseLocalFluidity() const;

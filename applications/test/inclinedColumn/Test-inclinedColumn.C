@@ -247,7 +247,7 @@ TEST(tridiagonal, directSolveMatchesSparseLU)
     s.nCells = 64;
     const inclinedColumn col(c.mixture, c.C, s);
     tridiagonalSystem sys;
-    col.assemble(col.nodes(), sys);
+    col.assemble(sys);
 
     const int n = s.nCells;
     Eigen::SparseMatrix<double> A(n, n);
