@@ -117,6 +117,44 @@ bool writeStringAttribute(hid_t loc, const std::string& name, const std::string&
 } // End anonymous namespace
 
 
+namespace
+{
+
+//- The datasets of a profile table under loc
+bool writeDatasets(hid_t loc, const profileTable& t)
+{
+    bool ok = true;
+    const hsize_t n = t.columns.front()->size();
+    for (std::size_t c = 0; ok && c < t.columns.size(); ++c)
+    {
+        const hid_t space = H5Screate_simple(1, &n, nullptr);
+        const hid_t set = H5Dcreate2
+        (
+            loc, t.names[c].c_str(), H5T_IEEE_F64LE, space,
+            H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT
+        );
+        ok = set >= 0
+          && H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, t.columns[c]->data()) >= 0;
+        if (set >= 0) H5Dclose(set);
+        H5Sclose(space);
+    }
+    return ok;
+}
+
+
+bool writeAttributes(hid_t loc, const metadata& meta)
+{
+    bool ok = true;
+    for (const auto& kv : meta)
+    {
+        ok = ok && writeStringAttribute(loc, kv.first, kv.second);
+    }
+    return ok;
+}
+
+} // End anonymous namespace
+
+
 bool writeHDF5
 (
     const std::string& path,
@@ -135,29 +173,52 @@ bool writeHDF5
         return false;
     }
 
-    bool ok = true;
-    for (const auto& kv : meta)
+    bool ok = writeAttributes(file, meta);
+    const hid_t group = H5Gcreate2(file, "profile", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    ok = ok && group >= 0 && writeDatasets(group, t);
+    if (group >= 0) H5Gclose(group);
+    ok = (H5Fclose(file) >= 0) && ok;
+
+    if (!ok)
     {
-        ok = ok && writeStringAttribute(file, kv.first, kv.second);
+        error = "writing HDF5 file " + tmp + " failed";
+        std::remove(tmp.c_str());
+        return false;
+    }
+    return moveIntoPlace(tmp, path, error);
+}
+
+
+bool writeBatchHDF5
+(
+    const std::string& path,
+    const std::vector<batchGroup>& groups,
+    const metadata& meta,
+    std::string& error
+)
+{
+    const std::string tmp = path + ".tmp";
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);   // errors reported here
+
+    const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (file < 0)
+    {
+        error = "cannot create HDF5 file " + tmp;
+        return false;
     }
 
-    const hid_t group = H5Gcreate2(file, "profile", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    ok = ok && group >= 0;
-    const hsize_t n = t.columns.front()->size();
-    for (std::size_t c = 0; ok && c < t.columns.size(); ++c)
+    bool ok = writeAttributes(file, meta);
+    for (std::size_t k = 0; ok && k < groups.size(); ++k)
     {
-        const hid_t space = H5Screate_simple(1, &n, nullptr);
-        const hid_t set = H5Dcreate2
+        const batchGroup& g = groups[k];
+        const hid_t group = H5Gcreate2
         (
-            group, t.names[c].c_str(), H5T_IEEE_F64LE, space,
-            H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT
+            file, g.name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT
         );
-        ok = set >= 0
-          && H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, t.columns[c]->data()) >= 0;
-        if (set >= 0) H5Dclose(set);
-        H5Sclose(space);
+        ok = group >= 0 && writeAttributes(group, g.meta)
+          && (!g.table || writeDatasets(group, *g.table));
+        if (group >= 0) H5Gclose(group);
     }
-    if (group >= 0) H5Gclose(group);
     ok = (H5Fclose(file) >= 0) && ok;
 
     if (!ok)

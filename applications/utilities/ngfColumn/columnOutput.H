@@ -10,6 +10,11 @@ Description
     (z, zOverH, u, uOverSqrtGH, G, gammaDot, I, Ci, mu1bar, mu2bar, P) and
     the run's metadata as string attributes of the root group.
 
+    Batch HDF5 layout (ngfColumn -batch): one group per column, named as
+    in the batch dictionary, holding the same datasets (none when the
+    column has no steady state) and the column's metadata as string
+    attributes; the batch's metadata as attributes of the root group.
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef ngfColumn_columnOutput_H
@@ -51,6 +56,25 @@ bool writeHDF5
 (
     const std::string& path,
     const profileTable& t,
+    const metadata& meta,
+    std::string& error
+);
+
+//- One column of a batch: its group name, profile (null: nothing but the
+//  metadata, e.g. no steady state) and metadata
+struct batchGroup
+{
+    std::string name;
+    const profileTable* table;
+    metadata meta;
+};
+
+//- Write the batch HDF5 file (see above). Returns false with a message on
+//  failure.
+bool writeBatchHDF5
+(
+    const std::string& path,
+    const std::vector<batchGroup>& groups,
     const metadata& meta,
     std::string& error
 );

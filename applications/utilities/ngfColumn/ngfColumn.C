@@ -61,10 +61,51 @@ Description
     //                          // concentrationWeighted
     \endverbatim
 
+    Batch mode (-batch file): many columns solved in one process, written
+    to one HDF5 file with one group per column (the datasets of
+    profile.h5 and the column's inputs and outcome as string attributes;
+    a column without a steady state has the attributes only). Every entry
+    is checked, and every column set up and solved, before anything is
+    written; the file is written under a temporary name and renamed when
+    complete. Each entry of columns is one column, or a sweep: theta,
+    lambda and nCells may be lists, and concentrations a dictionary of
+    C_i(z) profiles; the entry then stands for every combination, in
+    groups <entry>_<k> (k counts with nCells fastest, then lambda, theta
+    and the profiles; the group's attributes give its values).
+
+    \verbatim
+    // system/columnBatch (ngfColumn -batch system/columnBatch)
+    output      "postProcessing/ngfColumn/batch.h5";  // optional (this
+                                        // default), relative to the case
+    columns
+    {
+        tutorial { }                    // this case as it is
+        ladder
+        {
+            case    "../wellMixed";     // optional: another case folder,
+                                        // relative to this case
+            dict    "system/ngfColumnDict";  // optional (this default),
+                                        // relative to that case
+            nCells  (100 200 400);      // optional overrides, a value or a
+            theta   (18 20);            // list: nCells [2, 1e8], theta
+            lambda  0.4;                // (0, 90) deg, lambda >= 0
+            concentrations              // optional: C_i(z) profiles (as
+            {                           // concentration in ngfColumnDict;
+                mixed { type uniform; value 0.5; }   // or one profile:
+                layered { type step; zStep 0.05; below 0.3; above 0.95; }
+            }                           // concentration { ... })
+            richardson false;           // optional
+        }
+    }
+    \endverbatim
+
+    With -benchmark, every column is timed; -batch ignores -nCells,
+    -lambda, -theta, -dict, -output and -plot (the batch file sets them).
+
 Usage
     ngfColumn [-case dir] [-dict file] [-nCells N] [-lambda value]
               [-theta deg] [-output dir] [-noWrite] [-plot]
-              [-benchmark repeats] [-quiet] [-richardson]
+              [-benchmark repeats] [-quiet] [-richardson] [-batch file]
 
 \*---------------------------------------------------------------------------*/
 
@@ -77,11 +118,17 @@ Usage
 #include "inputError.H"
 #include "columnOutput.H"
 
+#include "IFstream.H"
+#include "OStringStream.H"
+#include "scalarList.H"
+#include "wordList.H"
+
 #include <algorithm>
 #include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -97,6 +144,534 @@ std::string str(double x)
     os << x;
     return os.str();
 }
+
+
+
+//- Overrides of the column dictionary: the command line's, or a batch
+//  column's
+struct overrides
+{
+    bool theta = false, lambda = false, nCells = false;
+    double thetaDeg = 0, lambdaValue = 0;
+    label nCellsValue = 0;
+
+    //- A C_i(z) profile replacing the case's (null: the case's) and its
+    //  name in the batch
+    const dictionary* concentration = nullptr;
+    word concentrationName;
+
+    bool richardson = false;
+};
+
+
+//- One column: settings, profiles and solver from its input, and the
+//  solution (not copied: the solvers reference the profiles)
+struct columnRun
+{
+    granularCore::columnSettings s;
+    std::unique_ptr<granularCore::concentrationProfile> C, phi;
+    std::unique_ptr<granularCore::mixtureRheology> mixture;
+    std::unique_ptr<granularCore::inclinedColumn> column;
+    std::unique_ptr<granularCore::richardsonColumn> extrapolated;
+    bool richardson = false;
+    granularCore::columnResult r, rCoarse, rFine;
+
+    //- Median solve time over the repeats [us], and (with repeats > 1)
+    //  the median of a new solver's set-up (its tables) and solve
+    double solveUs = 0, setupSolveUs = -1;
+    label repeats = 1;
+};
+
+
+void setUp(columnRun& c, const columnInput& input, const overrides& o)
+{
+    const dictionary& columnDict = input.columnDict();
+
+    c.s = input.settings(400, 100000000, true);
+    if (o.theta)
+    {
+        c.s.theta = o.thetaDeg*M_PI/180;
+    }
+    if (o.lambda)
+    {
+        c.s.lambda = o.lambdaValue;
+    }
+    if (o.nCells)
+    {
+        c.s.nCells = o.nCellsValue;
+    }
+
+    c.C.reset
+    (
+        new granularCore::concentrationProfile
+        (
+            o.concentration
+          ? input.profile(*o.concentration, c.s.H)
+          : input.concentration(c.s.H)
+        )
+    );
+
+    // Optional study settings: phi(z) in the pressure, mixture weights
+    if (columnDict.found("solidFraction"))
+    {
+        c.phi.reset
+        (
+            new granularCore::concentrationProfile
+            (
+                input.profile(columnDict.subDict("solidFraction"), c.s.H)
+            )
+        );
+    }
+    c.mixture.reset(new granularCore::mixtureRheology(input.mixtureRheology()));
+
+    // Richardson extrapolation of N and 2N (dictionary switch or override;
+    // a non-boolean entry is a FatalIOError naming the key and the file)
+    c.richardson =
+        o.richardson
+     || columnDict.getOrDefault<bool>("richardson", false);
+
+    c.column.reset
+    (
+        checkedInput(columnDict, [&]
+        {
+            return new granularCore::inclinedColumn
+            (
+                *c.mixture, *c.C, c.s, c.phi.get()
+            );
+        })
+    );
+    if (c.richardson)
+    {
+        c.extrapolated.reset
+        (
+            checkedInput(columnDict, [&]
+            {
+                return new granularCore::richardsonColumn
+                (
+                    *c.mixture, *c.C, c.s, c.phi.get()
+                );
+            })
+        );
+    }
+}
+
+
+double median(std::vector<double>& v)
+{
+    std::sort(v.begin(), v.end());
+    return v[v.size()/2];
+}
+
+
+//- Solve (timed in-process; repeats > 1 repeats the solve, and also times
+//  a new solver's set-up with its solve; with Richardson, both solves and
+//  the extrapolation)
+void solve(columnRun& c, label repeats)
+{
+    using clock = std::chrono::steady_clock;
+    c.repeats = max(repeats, label(1));
+    std::vector<double> us;
+    for (label k = 0; k < c.repeats; ++k)
+    {
+        const auto t0 = clock::now();
+        if (c.extrapolated)
+        {
+            c.extrapolated->solve(c.r, c.rCoarse, c.rFine);
+        }
+        else
+        {
+            c.column->solve(c.r);
+        }
+        const auto t1 = clock::now();
+        us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    }
+    c.solveUs = median(us);
+
+    if (c.repeats > 1)
+    {
+        granularCore::columnResult r, rCoarse, rFine;
+        us.clear();
+        for (label k = 0; k < c.repeats; ++k)
+        {
+            const auto t0 = clock::now();
+            if (c.extrapolated)
+            {
+                granularCore::richardsonColumn(*c.mixture, *c.C, c.s, c.phi.get())
+                    .solve(r, rCoarse, rFine);
+            }
+            else
+            {
+                granularCore::inclinedColumn(*c.mixture, *c.C, c.s, c.phi.get())
+                    .solve(r);
+            }
+            const auto t1 = clock::now();
+            us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+        }
+        c.setupSolveUs = median(us);
+    }
+}
+
+
+//- The run's inputs and outcome, as written with the profile
+ngfColumn::metadata columnMetadata(const columnRun& c, const columnInput& input)
+{
+    const granularProperties& props = input.props();
+    const granularCore::columnSettings& s = c.s;
+    ngfColumn::metadata meta
+    {
+        {"producer", "ngfColumn (rockIceFoam)"},
+        {"case", input.caseDir()},
+        {"granularProperties", input.propsFile()},
+        {"columnDict", input.columnFile()},
+        {"rheology", granularProperties::rheologyTypeNames[props.rheology()]},
+        {"mixture", granularProperties::mixtureTypeNames[props.mixture()]},
+        {"lambda", str(s.lambda)},
+        {"theta_deg", str(s.theta*180/M_PI)},
+        {"H", str(s.H)},
+        {"g", str(s.g)},
+        {"phi", c.phi ? std::string("solidFraction profile") : str(s.phi)},
+        {"mixtureWeights", columnInput::weightNames[c.mixture->weights()]},
+        {"nCells", std::to_string(s.nCells)},
+        {
+            "richardson",
+            c.richardson
+          ? "extrapolation of " + std::to_string(s.nCells) + " and "
+          + std::to_string(2*s.nCells) + " cells"
+          : std::string("no")
+        },
+        {"mesh", columnInput::meshNames[s.grading]},
+        {"pressure", columnInput::pressureNames[s.pressure]},
+        {"baseFluidity", granularCore::baseFluidityName(s.base)},
+        {"status", c.r.message},
+        {"solveTime_us", str(c.solveUs)}
+    };
+    if (c.setupSolveUs >= 0)
+    {
+        meta.push_back({"setupSolveTime_us", str(c.setupSolveUs)});
+    }
+    return meta;
+}
+
+
+//- Unknown keywords of dict are a FatalIOError naming them and the file
+void checkKeys(const dictionary& dict, const wordList& valid)
+{
+    for (const word& key : dict.toc())
+    {
+        if (!valid.found(key))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown keyword " << key << " in " << dict.name()
+                << "; valid: " << valid << nl
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+//- The values of key in dict, a number or a list of numbers (empty when
+//  key is absent); each must pass ok, else a FatalIOError naming key, the
+//  value and the file
+template<class Check>
+scalarList values
+(
+    const dictionary& dict,
+    const word& key,
+    Check ok,
+    const char* valid
+)
+{
+    scalarList v;
+    if (!dict.found(key))
+    {
+        return v;
+    }
+    ITstream& is = dict.lookup(key);
+    token t(is);
+    if (t.isNumber())
+    {
+        v = scalarList(1, t.number());
+    }
+    else
+    {
+        is.rewind();
+        is >> v;
+    }
+    dict.checkITstream(is, key);
+    if (v.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry " << key << " in " << dict.name() << " is an empty list"
+            << nl << exit(FatalIOError);
+    }
+    for (const scalar x : v)
+    {
+        if (!ok(x))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry " << key << " = " << x << " in " << dict.name()
+                << " is out of range: " << valid << nl
+                << exit(FatalIOError);
+        }
+    }
+    return v;
+}
+
+
+//- A path of the batch dictionary, relative to dir unless absolute
+fileName resolved(fileName f, const fileName& dir)
+{
+    f.expand();
+    return f.isAbsolute() ? f : dir/f;
+}
+
+
+//- -batch: the columns of the batch dictionary, solved in this process and
+//  written to one HDF5 file
+int runBatch(const argList& args)
+{
+    const fileName caseDir = args.rootPath()/args.caseName();
+    const fileName batchFile = resolved(args["batch"], caseDir);
+    const dictionary batch(columnInput::readDictionary(batchFile));
+    checkKeys(batch, {"output", "columns"});
+    const fileName output = resolved
+    (
+        batch.getOrDefault<fileName>
+        (
+            "output", "postProcessing/ngfColumn/batch.h5"
+        ),
+        caseDir
+    );
+    const dictionary& columns = batch.subDict("columns");
+    const label repeats = args.getOrDefault<label>("benchmark", 1);
+    const bool quiet = args.found("quiet");
+
+    // Every entry checked and expanded before any column is solved
+    struct batchColumn
+    {
+        std::string group;
+        fileName caseDir, columnFile;
+        overrides o;
+    };
+    std::vector<batchColumn> list;
+    for (const word& name : columns.toc())
+    {
+        if (!columns.isDict(name))
+        {
+            FatalIOErrorInFunction(columns)
+                << "Entry " << name << " of columns in " << batchFile
+                << " is not a dictionary" << nl << exit(FatalIOError);
+        }
+        const dictionary& e = columns.subDict(name);
+        checkKeys
+        (
+            e,
+            {
+                "case", "dict", "theta", "lambda", "nCells",
+                "concentration", "concentrations", "richardson"
+            }
+        );
+        batchColumn b;
+        b.caseDir =
+            e.found("case")
+          ? resolved(e.get<fileName>("case"), caseDir)
+          : caseDir;
+        b.columnFile = resolved
+        (
+            e.getOrDefault<fileName>("dict", "system/ngfColumnDict"),
+            b.caseDir
+        );
+        b.o.richardson = e.getOrDefault<bool>("richardson", false);
+
+        const scalarList thetas = values
+        (
+            e, "theta", [](scalar x) { return x > 0 && x < 90; }, "(0, 90) deg"
+        );
+        const scalarList lambdas = values
+        (
+            e, "lambda", [](scalar x) { return x >= 0; }, ">= 0"
+        );
+        const scalarList nCells = values
+        (
+            e, "nCells",
+            [](scalar x) { return x >= 2 && x <= 1e8 && x == std::round(x); },
+            "an integer in [2, 1e8]"
+        );
+        if (e.found("concentration") && e.found("concentrations"))
+        {
+            FatalIOErrorInFunction(e)
+                << "Both concentration and concentrations in " << e.name()
+                << "; give one" << nl << exit(FatalIOError);
+        }
+        std::vector<std::pair<word, const dictionary*>> profiles;
+        if (e.found("concentration"))
+        {
+            profiles.push_back({word::null, &e.subDict("concentration")});
+        }
+        if (e.found("concentrations"))
+        {
+            const dictionary& cs = e.subDict("concentrations");
+            for (const word& cname : cs.toc())
+            {
+                if (!cs.isDict(cname))
+                {
+                    FatalIOErrorInFunction(cs)
+                        << "Entry " << cname << " of concentrations in "
+                        << cs.name() << " is not a dictionary" << nl
+                        << exit(FatalIOError);
+                }
+                profiles.push_back({cname, &cs.subDict(cname)});
+            }
+            if (profiles.empty())
+            {
+                FatalIOErrorInFunction(cs)
+                    << "Entry concentrations in " << e.name() << " is empty"
+                    << nl << exit(FatalIOError);
+            }
+        }
+
+        // Every combination; an absent override counts as one value
+        const label nP = max(label(profiles.size()), label(1));
+        const label nT = max(thetas.size(), label(1));
+        const label nL = max(lambdas.size(), label(1));
+        const label nN = max(nCells.size(), label(1));
+        const label n = nP*nT*nL*nN;
+        const int width = int(std::to_string(n - 1).size());
+        for (label k = 0; k < n; ++k)
+        {
+            batchColumn c = b;
+            const label iN = k % nN, iL = (k/nN) % nL;
+            const label iT = (k/(nN*nL)) % nT, iP = k/(nN*nL*nT);
+            if (nCells.size())
+            {
+                c.o.nCells = true;
+                c.o.nCellsValue = label(nCells[iN]);
+            }
+            if (lambdas.size())
+            {
+                c.o.lambda = true;
+                c.o.lambdaValue = lambdas[iL];
+            }
+            if (thetas.size())
+            {
+                c.o.theta = true;
+                c.o.thetaDeg = thetas[iT];
+            }
+            if (profiles.size())
+            {
+                c.o.concentrationName = profiles[iP].first;
+                c.o.concentration = profiles[iP].second;
+            }
+            std::ostringstream os;
+            os << name;
+            if (n > 1)
+            {
+                os << '_' << std::setw(width) << std::setfill('0') << k;
+            }
+            c.group = os.str();
+            list.push_back(c);
+        }
+    }
+    if (list.empty())
+    {
+        FatalIOErrorInFunction(columns)
+            << "No columns in " << batchFile << nl << exit(FatalIOError);
+    }
+
+    // Set up and solve every column; the input of a case is read once
+    std::map<std::pair<std::string, std::string>, std::unique_ptr<columnInput>>
+        inputs;
+    std::vector<std::unique_ptr<columnRun>> runs;
+    std::vector<const columnInput*> runInput;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const batchColumn& b : list)
+    {
+        std::unique_ptr<columnInput>& in = inputs[{b.caseDir, b.columnFile}];
+        if (!in)
+        {
+            in.reset(new columnInput(b.caseDir, b.columnFile));
+        }
+        runs.emplace_back(new columnRun);
+        runInput.push_back(in.get());
+        setUp(*runs.back(), *in, b.o);
+        solve(*runs.back(), repeats);
+    }
+    const double totalS = std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - t0
+    ).count();
+
+    label nFlowing = 0, nStatic = 0, nNoSteady = 0;
+    for (std::size_t k = 0; k < runs.size(); ++k)
+    {
+        const columnRun& c = *runs[k];
+        switch (c.r.status)
+        {
+            case granularCore::columnStatus::flowing: ++nFlowing; break;
+            case granularCore::columnStatus::staticLayer: ++nStatic; break;
+            default: ++nNoSteady;
+        }
+        if (!quiet)
+        {
+            Info<< "    " << list[k].group.c_str() << ": "
+                << c.r.message.c_str() << " (" << c.s.nCells << " cells, "
+                << c.solveUs << " us)" << nl;
+        }
+    }
+    Info<< "ngfColumn -batch: " << label(runs.size()) << " columns ("
+        << nFlowing << " flowing, " << nStatic << " static, " << nNoSteady
+        << " without a steady state) in " << totalS
+        << " s (input, set-up, solves and timing)" << nl;
+
+    if (!args.found("noWrite"))
+    {
+        mkDir(output.path());
+        std::vector<std::unique_ptr<ngfColumn::profileTable>> tables;
+        std::vector<ngfColumn::batchGroup> groups;
+        for (std::size_t k = 0; k < runs.size(); ++k)
+        {
+            const columnRun& c = *runs[k];
+            ngfColumn::metadata meta = columnMetadata(c, *runInput[k]);
+            meta.push_back({"group", list[k].group});
+            if (list[k].o.concentration)
+            {
+                OStringStream os;
+                list[k].o.concentration->write(os, false);
+                meta.push_back
+                (
+                    {"concentrationName", list[k].o.concentrationName}
+                );
+                meta.push_back({"concentration", os.str()});
+            }
+            const bool profile =
+                c.r.status != granularCore::columnStatus::noSteadyState;
+            tables.emplace_back
+            (
+                profile
+              ? new ngfColumn::profileTable(c.r, c.s.H, c.s.g)
+              : nullptr
+            );
+            groups.push_back({list[k].group, tables.back().get(), meta});
+        }
+        const ngfColumn::metadata rootMeta
+        {
+            {"producer", "ngfColumn -batch (rockIceFoam)"},
+            {"batch", batchFile},
+            {"case", caseDir},
+            {"columns", std::to_string(runs.size())},
+            {"benchmarkRepeats", std::to_string(repeats)}
+        };
+        std::string error;
+        if (!ngfColumn::writeBatchHDF5(output, groups, rootMeta, error))
+        {
+            FatalErrorInFunction << error.c_str() << nl << exit(FatalError);
+        }
+        Info<< "Wrote " << output.c_str() << nl;
+    }
+    Info<< "End" << endl;
+    return 0;
+}
+
 
 } // End anonymous namespace
 
@@ -134,88 +709,40 @@ int main(int argc, char *argv[])
         " (as richardson true in the column dictionary)"
     );
 
+    argList::addOption
+    (
+        "batch", "file",
+        "Solve the columns of a batch dictionary (relative to the case)"
+        " in this process and write them to one HDF5 file"
+    );
+
     argList args(argc, argv, false, false, false);
+
+    if (args.found("batch"))
+    {
+        return runBatch(args);
+    }
 
     const columnInput input(args, "ngfColumnDict");
     const fileName& caseDir = input.caseDir();
-    const fileName& propsFile = input.propsFile();
-    const fileName& columnFile = input.columnFile();
-    const dictionary& columnDict = input.columnDict();
     const granularProperties& props = input.props();
 
-    granularCore::columnSettings s = input.settings(400, 100000000, true);
-    if (args.found("theta"))
-    {
-        s.theta = args.get<scalar>("theta")*M_PI/180;
-    }
-    s.lambda = args.getOrDefault<scalar>("lambda", s.lambda);
-    if (args.found("nCells"))
-    {
-        s.nCells = args.get<label>("nCells");
-    }
+    overrides o;
+    o.theta = args.found("theta");
+    o.thetaDeg = args.getOrDefault<scalar>("theta", 0);
+    o.lambda = args.found("lambda");
+    o.lambdaValue = args.getOrDefault<scalar>("lambda", 0);
+    o.nCells = args.found("nCells");
+    o.nCellsValue = args.getOrDefault<label>("nCells", 0);
+    o.richardson = args.found("richardson");
 
-    const granularCore::concentrationProfile C = input.concentration(s.H);
-
-    // Optional study settings: phi(z) in the pressure, mixture weights
-    std::unique_ptr<granularCore::concentrationProfile> phiProfile;
-    if (columnDict.found("solidFraction"))
-    {
-        phiProfile.reset
-        (
-            new granularCore::concentrationProfile
-            (
-                input.profile(columnDict.subDict("solidFraction"), s.H)
-            )
-        );
-    }
-    const granularCore::mixtureRheology mixture(input.mixtureRheology());
-
-    // Richardson extrapolation of N and 2N (dictionary switch or option;
-    // a non-boolean entry is a FatalIOError naming the key and the file)
-    const bool richardson =
-        args.found("richardson")
-     || columnDict.getOrDefault<bool>("richardson", false);
-
-    const granularCore::inclinedColumn column = checkedInput(columnDict, [&]
-    {
-        return granularCore::inclinedColumn(mixture, C, s, phiProfile.get());
-    });
-    std::unique_ptr<granularCore::richardsonColumn> extrapolated;
-    if (richardson)
-    {
-        extrapolated.reset
-        (
-            checkedInput(columnDict, [&]
-            {
-                return new granularCore::richardsonColumn
-                (
-                    mixture, C, s, phiProfile.get()
-                );
-            })
-        );
-    }
-
-    // Solve (timed in-process; -benchmark repeats the solve; with
-    // Richardson, both solves and the extrapolation)
-    granularCore::columnResult r, rCoarse, rFine;
-    const label repeats = args.getOrDefault<label>("benchmark", 1);
-    std::vector<double> us;
-    for (label k = 0; k < max(repeats, label(1)); ++k)
-    {
-        const auto t0 = std::chrono::steady_clock::now();
-        if (extrapolated)
-        {
-            extrapolated->solve(r, rCoarse, rFine);
-        }
-        else
-        {
-            column.solve(r);
-        }
-        const auto t1 = std::chrono::steady_clock::now();
-        us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-    }
-    std::sort(us.begin(), us.end());
-    const double medianUs = us[us.size()/2];
+    columnRun c;
+    setUp(c, input, o);
+    solve(c, args.getOrDefault<label>("benchmark", 1));
+    const granularCore::columnSettings& s = c.s;
+    const granularCore::columnResult& r = c.r;
+    const bool richardson = c.richardson;
+    const double medianUs = c.solveUs;
 
     const bool quiet = args.found("quiet");
     if (!quiet)
@@ -223,7 +750,7 @@ int main(int argc, char *argv[])
         props.writeSummary(Info);
         Info<< "Column: theta = " << s.theta*180/M_PI << " deg, H = " << s.H
             << " m, phi = "
-            << (phiProfile ? std::string("profile (solidFraction)") : str(s.phi)).c_str()
+            << (c.phi ? std::string("profile (solidFraction)") : str(s.phi)).c_str()
             << ", " << s.nCells << " cells ("
             << columnInput::meshNames[s.grading]
             << (richardson ? ", Richardson with 2N" : "") << "), pressure "
@@ -266,8 +793,13 @@ int main(int argc, char *argv[])
         Info<< nl;
     }
     Info<< "ngfColumn: " << r.message.c_str() << nl;
-    Info<< "Solve time: " << medianUs << " us (median of " << us.size()
+    Info<< "Solve time: " << medianUs << " us (median of " << c.repeats
         << " solves, in-process)" << nl;
+    if (c.setupSolveUs >= 0)
+    {
+        Info<< "Set-up and solve time: " << c.setupSolveUs
+            << " us (median of " << c.repeats << ", a new solver each)" << nl;
+    }
 
     if (!args.found("noWrite"))
     {
@@ -277,34 +809,7 @@ int main(int argc, char *argv[])
         );
         mkDir(outDir);
 
-        ngfColumn::metadata meta
-        {
-            {"producer", "ngfColumn (rockIceFoam)"},
-            {"case", caseDir},
-            {"granularProperties", propsFile},
-            {"columnDict", columnFile},
-            {"rheology", granularProperties::rheologyTypeNames[props.rheology()]},
-            {"mixture", granularProperties::mixtureTypeNames[props.mixture()]},
-            {"lambda", str(s.lambda)},
-            {"theta_deg", str(s.theta*180/M_PI)},
-            {"H", str(s.H)},
-            {"g", str(s.g)},
-            {"phi", phiProfile ? std::string("solidFraction profile") : str(s.phi)},
-            {"mixtureWeights", columnInput::weightNames[mixture.weights()]},
-            {"nCells", std::to_string(s.nCells)},
-            {
-                "richardson",
-                richardson
-              ? "extrapolation of " + std::to_string(s.nCells) + " and "
-              + std::to_string(2*s.nCells) + " cells"
-              : std::string("no")
-            },
-            {"mesh", columnInput::meshNames[s.grading]},
-            {"pressure", columnInput::pressureNames[s.pressure]},
-            {"baseFluidity", granularCore::baseFluidityName(s.base)},
-            {"status", r.message},
-            {"solveTime_us", str(medianUs)}
-        };
+        const ngfColumn::metadata meta = columnMetadata(c, input);
         const ngfColumn::profileTable table(r, s.H, s.g);
         std::string error;
         for (const char* ext : {"csv", "h5"})
