@@ -42,6 +42,99 @@ void columnSettings::validate() const
 }
 
 
+namespace
+{
+
+//- solveTridiagonalTwisted on arrays of n: sub-, main and super-diagonal,
+//  right-hand side, two scratch arrays and the solution x
+void twistedSolve
+(
+    const Eigen::Index n,
+    const double* lo,
+    const double* di,
+    const double* up,
+    const double* rh,
+    double* cp,
+    double* dp,
+    double* xp
+)
+{
+    auto x = [xp](Eigen::Index i) -> double& { return xp[i]; };
+
+    if (n < 3)
+    {
+        // Forward elimination and back substitution
+        const double r0 = 1/di[0];
+        cp[0] = n > 1 ? up[0]*r0 : 0;
+        dp[0] = rh[0]*r0;
+        for (Eigen::Index i = 1; i < n; ++i)
+        {
+            const double r = 1/(di[i] - lo[i]*cp[i-1]);
+            cp[i] = 0;
+            dp[i] = (rh[i] - lo[i]*dp[i-1])*r;
+        }
+        x(n-1) = dp[n-1];
+        for (Eigen::Index i = n - 2; i >= 0; --i)
+        {
+            x(i) = dp[i] - cp[i]*x(i+1);
+        }
+        return;
+    }
+
+    // Twisted factorisation: elimination from both ends at once (two
+    // independent recurrences, one division per row each) towards the
+    // middle row m, then substitution from m outwards. Below m,
+    // x_i = d_i - c_i x_{i+1}; above m, x_i = d_i - c_i x_{i-1}.
+    const Eigen::Index m = n/2;
+    {
+        const double rt = 1/di[0];
+        cp[0] = up[0]*rt;
+        dp[0] = rh[0]*rt;
+        const double rb = 1/di[n-1];
+        cp[n-1] = lo[n-1]*rb;
+        dp[n-1] = rh[n-1]*rb;
+    }
+    const Eigen::Index top = m;             // rows 0 .. m-1
+    const Eigen::Index bottom = n - 1 - m;  // rows m+1 .. n-1
+    for (Eigen::Index k = 1; k < bottom; ++k)
+    {
+        const Eigen::Index i = k, j = n - 1 - k;
+        const double rt = 1/(di[i] - lo[i]*cp[i-1]);
+        const double rb = 1/(di[j] - up[j]*cp[j+1]);
+        cp[i] = up[i]*rt;
+        dp[i] = (rh[i] - lo[i]*dp[i-1])*rt;
+        cp[j] = lo[j]*rb;
+        dp[j] = (rh[j] - up[j]*dp[j+1])*rb;
+    }
+    if (top > bottom)
+    {
+        const Eigen::Index i = top - 1;
+        const double rt = 1/(di[i] - lo[i]*cp[i-1]);
+        cp[i] = up[i]*rt;
+        dp[i] = (rh[i] - lo[i]*dp[i-1])*rt;
+    }
+
+    // The middle row, with its neighbours eliminated
+    x(m) =
+        (rh[m] - lo[m]*dp[m-1] - up[m]*dp[m+1])
+       /(di[m] - lo[m]*cp[m-1] - up[m]*cp[m+1]);
+
+    // Substitution outwards
+    for (Eigen::Index k = 1; k <= bottom; ++k)
+    {
+        const Eigen::Index i = m - k, j = m + k;
+        x(i) = dp[i] - cp[i]*x(i+1);
+        x(j) = dp[j] - cp[j]*x(j-1);
+    }
+    if (top > bottom)
+    {
+        x(0) = dp[0] - cp[0]*x(1);
+    }
+}
+
+} // End anonymous namespace
+
+
 void solveTridiagonal(tridiagonalSystem& s, Eigen::Ref<Eigen::VectorXd> x)
 {
     const Eigen::Index n = s.diag.size();
@@ -50,17 +143,14 @@ void solveTridiagonal(tridiagonalSystem& s, Eigen::Ref<Eigen::VectorXd> x)
     c.resize(n);
     d.resize(n);
 
-    // Forward elimination (one division per row)
-    {
-        const double r = 1/s.diag(0);
-        c(0) = n > 1 ? s.upper(0)*r : 0;
-        d(0) = s.rhs(0)*r;
-    }
+    // Forward elimination
+    c(0) = n > 1 ? s.upper(0)/s.diag(0) : 0;
+    d(0) = s.rhs(0)/s.diag(0);
     for (Eigen::Index i = 1; i < n; ++i)
     {
-        const double r = 1/(s.diag(i) - s.lower(i)*c(i-1));
-        c(i) = i + 1 < n ? s.upper(i)*r : 0;
-        d(i) = (s.rhs(i) - s.lower(i)*d(i-1))*r;
+        const double m = s.diag(i) - s.lower(i)*c(i-1);
+        c(i) = i + 1 < n ? s.upper(i)/m : 0;
+        d(i) = (s.rhs(i) - s.lower(i)*d(i-1))/m;
     }
 
     // Back substitution
@@ -69,6 +159,23 @@ void solveTridiagonal(tridiagonalSystem& s, Eigen::Ref<Eigen::VectorXd> x)
     {
         x(i) = d(i) - c(i)*x(i+1);
     }
+}
+
+
+void solveTridiagonalTwisted
+(
+    tridiagonalSystem& s,
+    Eigen::Ref<Eigen::VectorXd> x
+)
+{
+    const Eigen::Index n = s.diag.size();
+    s.scratchC.resize(n);
+    s.scratchD.resize(n);
+    twistedSolve
+    (
+        n, s.lower.data(), s.diag.data(), s.upper.data(), s.rhs.data(),
+        s.scratchC.data(), s.scratchD.data(), x.data()
+    );
 }
 
 
@@ -206,8 +313,18 @@ void inclinedColumn::tabulate()
         }
     }
 
+    nodeCi_.resize(N + 1);
+    nodeMu1_.resize(N + 1);
+    nodeMu2_.resize(N + 1);
+    for (int j = 0; j <= N; ++j)
+    {
+        const material& m = materials_[nodeMat_[j]];
+        nodeCi_(j) = m.Ci;
+        nodeMu1_(j) = m.law.mu1;
+        nodeMu2_(j) = m.law.mu2;
+    }
+
     pieces_.clear();
-    pieceEnd_.clear();
     uPoints_.clear();
     uEnd_.clear();
     invH_.resize(N);
@@ -218,8 +335,7 @@ void inclinedColumn::tabulate()
 
     if (settings_.lambda > 0)
     {
-        pieces_.reserve(2*N + 2*steps_.size());
-        pieceEnd_.reserve(N);
+        pieces_.reserve(N + 1 + 2*steps_.size());
 
         // Pieces of the NGF dual cells. Unknowns: nodes 1..N (G(0)
         // imposed) or 0..N (zero gradient at the base: node 0 carries its
@@ -266,19 +382,50 @@ void inclinedColumn::tabulate()
                     a + b > 0 ? (2.0/3.0)*(a*a + a*b + b*b)/(a + b) : 0;
                 if (i >= 0)
                 {
-                    pieces_.push_back({i, mi, q - p, meanSqrtW});
+                    // A unknown's pieces come one after the other: merge
+                    // those of one material
+                    if
+                    (
+                        !pieces_.empty() && pieces_.back().unknown == i
+                     && pieces_.back().mat == mi
+                    )
+                    {
+                        pieces_.back().len += q - p;
+                        pieces_.back().lenSqrtW += meanSqrtW*(q - p);
+                    }
+                    else
+                    {
+                        pieces_.push_back({i, mi, q - p, meanSqrtW*(q - p)});
+                    }
                 }
                 q = p;
                 Wq = Wp;
             }
         };
 
+        // The flux terms: node j+1 is unknown j + o; node 0 is unknown 0
+        // (zero gradient: no flux through z = 0) or carries the imposed
+        // G(0) (its flux term goes to the right-hand side in assemble).
+        // Free surface: zero gradient, no flux through z = H.
+        const int Nu = N + o;
+        fluxLower_.setZero(Nu);
+        fluxDiag_.setZero(Nu);
+        fluxUpper_.setZero(Nu);
         for (int j = N - 1; j >= 0; --j)
         {
             const double m = 0.5*(z_(j) + z_(j+1));
             addHalfCell(m, j + o);
             addHalfCell(z_(j), j - 1 + o);
-            pieceEnd_.push_back(int(pieces_.size()));
+
+            const int a = j - 1 + o, b = j + o;
+            const double invH = invH_(j);
+            fluxDiag_(b) += invH;
+            if (a >= 0)
+            {
+                fluxDiag_(a) += invH;
+                fluxUpper_(a) = -invH;
+                fluxLower_(b) = -invH;
+            }
         }
     }
     else
@@ -452,6 +599,8 @@ void inclinedColumn::assemble(tridiagonalSystem& sys, double G0) const
 {
     Eigen::VectorXd k, kf;
     assemble(sys, G0, k, kf);
+    sys.lower = fluxLower_;
+    sys.upper = fluxUpper_;
 }
 
 
@@ -463,15 +612,8 @@ void inclinedColumn::assemble
     Eigen::VectorXd& kf
 ) const
 {
-    const int N = settings_.nCells;
     const int o =
         settings_.base == columnSettings::baseFluidity::zeroGradient ? 1 : 0;
-    const int Nu = N + o;
-
-    sys.lower.setZero(Nu);
-    sys.diag.setZero(Nu);
-    sys.upper.setZero(Nu);
-    sys.rhs.setZero(Nu);
 
     // Per C_i value: 1/xi^2 (Eq. 9) and (1/xi^2) G_loc/sqrt(W) (Eq. 8)
     const double sqrtPg = std::sqrt(pg_);
@@ -485,38 +627,21 @@ void inclinedColumn::assemble
         kf(m) = k(m)*localFluidity(mu_, 1, mat.rho, mat.d, mat.law)*sqrtPg;
     }
 
-    // Cell by cell from the free surface: int (1/xi^2) and
-    // int (1/xi^2) G_loc over the pieces of the two half cells, then the
-    // flux terms. Free surface: zero gradient, no flux through z = H;
-    // zeroGradient base: no flux through z = 0 (natural condition).
-    const piece* pc = pieces_.data();
-    for (int c = 0; c < N; ++c)
+    // The flux terms' diagonal, then int (1/xi^2) and int (1/xi^2) G_loc
+    // over the dual cells (the off-diagonals are the fixed flux terms)
+    sys.diag = fluxDiag_;
+    sys.rhs.setZero(fluxDiag_.size());
+    double* diag = sys.diag.data();
+    double* rhs = sys.rhs.data();
+    for (const piece& pc : pieces_)
     {
-        const piece* end = pieces_.data() + pieceEnd_[c];
-        for (; pc != end; ++pc)
-        {
-            const double km = k(pc->mat);
-            sys.diag(pc->unknown) += km*pc->len;
-            sys.rhs(pc->unknown) += kf(pc->mat)*pc->meanSqrtW*pc->len;
-        }
-
-        // Node j+1 is unknown j + o; node 0 is unknown 0 (zero gradient)
-        // or carries the imposed G0
-        const int j = N - 1 - c;
-        const int a = j - 1 + o, b = j + o;
-        const double invH = invH_(j);
-        sys.diag(b) += invH;
-        if (a >= 0)
-        {
-            sys.diag(a) += invH;
-            sys.upper(a) = -invH;
-            sys.lower(b) = -invH;
-        }
-        else
-        {
-            // Dirichlet base: the known G0 moves to the right-hand side
-            sys.rhs(b) += invH*G0;
-        }
+        diag[pc.unknown] += k(pc.mat)*pc.len;
+        rhs[pc.unknown] += kf(pc.mat)*pc.lenSqrtW;
+    }
+    if (!o)
+    {
+        // Dirichlet base: the known G0 moves to the right-hand side
+        rhs[0] += invH_(0)*G0;
     }
 }
 
@@ -529,24 +654,19 @@ void inclinedColumn::solve(columnResult& r) const
 
     // Node values from the tables
     r.z = z_;
-    r.Ci.resize(N + 1);
-    r.P.resize(N + 1);
-    r.mu1.resize(N + 1);
-    r.mu2.resize(N + 1);
-    for (int j = 0; j <= N; ++j)
-    {
-        const material& m = materials_[nodeMat_[j]];
-        r.Ci(j) = m.Ci;
-        r.mu1(j) = m.law.mu1;
-        r.mu2(j) = m.law.mu2;
-    }
+    r.Ci = nodeCi_;
+    r.mu1 = nodeMu1_;
+    r.mu2 = nodeMu2_;
     r.P = pg_*nodeW_;
-    r.G.setZero(N + 1);
-    r.gammaDot.setZero(N + 1);
-    r.I.setZero(N + 1);
-    r.u.setZero(N + 1);
     r.status = columnStatus::flowing;
     r.zNoSteadyState = 0;
+    const auto zeroProfile = [&r, N]()
+    {
+        r.G.setZero(N + 1);
+        r.gammaDot.setZero(N + 1);
+        r.I.setZero(N + 1);
+        r.u.setZero(N + 1);
+    };
 
     std::ostringstream msg;
     if (mu >= minMu2_)
@@ -568,6 +688,7 @@ void inclinedColumn::solve(columnResult& r) const
                 zAccel = zm.first;
             }
         }
+        zeroProfile();
         r.status = columnStatus::noSteadyState;
         r.zNoSteadyState = zAccel;
         msg << "no steady state: tan(theta) = " << mu
@@ -578,6 +699,7 @@ void inclinedColumn::solve(columnResult& r) const
     }
     if (!(mu > minMu1_))
     {
+        zeroProfile();
         r.status = columnStatus::staticLayer;
         msg << "static layer: tan(theta) = " << mu
             << " <= mu1bar everywhere; the steady profile is zero";
@@ -585,27 +707,34 @@ void inclinedColumn::solve(columnResult& r) const
         return;
     }
 
+    r.G.resize(N + 1);
+    r.gammaDot.resize(N + 1);
+    r.I.resize(N + 1);
+    r.u.resize(N + 1);
+    r.u(0) = 0;
     if (settings_.lambda > 0)
     {
         // NGF: solve (1/xi^2) G - G'' = (1/xi^2) G_loc
-        switch (settings_.base)
+        // with the fixed off-diagonals of the tables
+        const bool zeroGradient =
+            settings_.base == columnSettings::baseFluidity::zeroGradient;
+        const double G0 =
+            settings_.base == columnSettings::baseFluidity::local
+          ? baseLocalFluidity() : 0;
+        tridiagonalSystem& sys = r.system;
+        assemble(sys, G0, r.coeffA, r.coeffB);
+        const Eigen::Index n = sys.diag.size();
+        sys.scratchC.resize(n);
+        sys.scratchD.resize(n);
+        twistedSolve
+        (
+            n, fluxLower_.data(), sys.diag.data(), fluxUpper_.data(),
+            sys.rhs.data(), sys.scratchC.data(), sys.scratchD.data(),
+            r.G.data() + (zeroGradient ? 0 : 1)
+        );
+        if (!zeroGradient)
         {
-            case columnSettings::baseFluidity::zeroGradient:
-                assemble(r.system, 0, r.coeffA, r.coeffB);
-                solveTridiagonal(r.system, r.G);
-                break;
-            case columnSettings::baseFluidity::local:
-            {
-                const double G0 = baseLocalFluidity();
-                assemble(r.system, G0, r.coeffA, r.coeffB);
-                solveTridiagonal(r.system, r.G.tail(N));
-                r.G(0) = G0;
-                break;
-            }
-            default:
-                assemble(r.system, 0, r.coeffA, r.coeffB);
-                solveTridiagonal(r.system, r.G.tail(N));
-                r.G(0) = 0;
+            r.G(0) = G0;
         }
         for (int j = 0; j < N; ++j)
         {

@@ -41,8 +41,8 @@ Description
     free surface (P -> 0, where G_loc has an infinite slope) reduces the
     order below two; a step that falls on a node (the usual case: a step at
     a round height on a uniform mesh) gives the cleanest convergence. The
-    tridiagonal system is solved directly (Thomas algorithm, O(N)) on Eigen
-    vectors; u is integrated with the trapezoid rule, piecewise across
+    tridiagonal system is solved directly (the Thomas algorithm from both
+    ends, solveTridiagonalTwisted, O(N)); u is integrated with the trapezoid rule, piecewise across
     breakpoints for the local model whose G jumps at a step.
 
     Everything that depends only on the mesh, the material and C_i(z) (not
@@ -127,6 +127,16 @@ struct tridiagonalSystem
 //  larger vector.
 void solveTridiagonal(tridiagonalSystem& s, Eigen::Ref<Eigen::VectorXd> x);
 
+//- The same by the Thomas algorithm run from both ends at once (twisted
+//  factorisation, meeting in the middle row): the two halves' recurrences
+//  overlap in the processor. For diagonally dominant systems (as the NGF
+//  matrix); inclinedColumn's solve uses it.
+void solveTridiagonalTwisted
+(
+    tridiagonalSystem& s,
+    Eigen::Ref<Eigen::VectorXd> x
+);
+
 
 enum class columnStatus { flowing, staticLayer, noSteadyState };
 
@@ -145,8 +155,9 @@ struct columnResult
     Eigen::VectorXd z, Ci, P, mu1, mu2, G, gammaDot, I, u;
 
     //- Workspace of the solve (reused: a repeated solve of the same size
-    //  allocates nothing): the NGF system and two coefficients per
-    //  distinct C_i value
+    //  allocates nothing): the NGF system's diagonal and right-hand side
+    //  (its off-diagonals are fixed, in the column's tables) and two
+    //  coefficients per distinct C_i value
     tridiagonalSystem system;
     Eigen::VectorXd coeffA, coeffB;
 };
@@ -180,14 +191,15 @@ class inclinedColumn
         muILaw law;
     };
 
-    //- One piece of a dual cell (between the cell's ends, its midpoint and
-    //  the concentration steps): the unknown it adds to, its length, the
-    //  mean of sqrt(W) over it and its material
+    //- The pieces of one dual cell with one material (pieces lie between
+    //  the cell's ends, its midpoint and the concentration steps): the
+    //  unknown, the material, the summed length and the summed
+    //  length x mean of sqrt(W) over the pieces
     struct piece
     {
         int unknown;
         int mat;
-        double len, meanSqrtW;
+        double len, lenSqrtW;
     };
 
     //- One end of a trapezoid of the local model's u (node or step side)
@@ -205,12 +217,15 @@ class inclinedColumn
     Eigen::VectorXd z_, nodeW_, nodeSqrtW_, nodeIScale_;
     std::vector<int> nodeMat_;
 
-    //- Pieces of the NGF assembly, cell by cell from the free surface
-    //  down (cell N-1-k owns pieces [pieceEnd_[k-1], pieceEnd_[k])), and
+    //- The NGF assembly: pieces (merged per unknown and material) from
+    //  the free surface down; the fixed part of the system (the flux
+    //  terms: off-diagonals and their share of the diagonal); and
     //  1/(z_{j+1} - z_j) per cell
     std::vector<piece> pieces_;
-    std::vector<int> pieceEnd_;
-    Eigen::VectorXd invH_;
+    Eigen::VectorXd fluxLower_, fluxDiag_, fluxUpper_, invH_;
+
+    //- Node values of the result that the tables fix
+    Eigen::VectorXd nodeCi_, nodeMu1_, nodeMu2_;
 
     //- Trapezoid ends of the local u, cell by cell from the base (cell j
     //  has the points [uEnd_[j-1], uEnd_[j]))

@@ -5,7 +5,7 @@
   - local model, one species: against the exact Bagnold profile
   - NGF on a segregated creeping layer: order by refinement and the
     non-local creep below the yield of the rock-rich base
-  - the direct tridiagonal solve against Eigen's SparseLU
+  - the direct tridiagonal solves (Thomas, twisted) against Eigen's SparseLU
   - Richardson extrapolation of N and 2N (richardsonColumn): the exact
     h^2 error of the graded Bagnold profile removed to round-off, fourth
     order on a smooth NGF profile, no harm on the sharp C_i step
@@ -235,6 +235,48 @@ TEST(ngf, approachesLocalModelAsLambdaVanishes)
         previous = rel;
     }
     EXPECT_LT(previous, 0.02);
+}
+
+
+TEST(tridiagonal, twistedSolveMatchesSparseLUAtEverySize)
+{
+    // Diagonally dominant, unsymmetric, sizes around the middle-row cases
+    for (const int n : {1, 2, 3, 4, 5, 6, 7, 64, 1131})
+    {
+        tridiagonalSystem sys;
+        sys.lower.resize(n);
+        sys.diag.resize(n);
+        sys.upper.resize(n);
+        sys.rhs.resize(n);
+        for (int i = 0; i < n; ++i)
+        {
+            sys.lower(i) = i > 0 ? -1.0 - 0.3*std::sin(1.7*i) : 0;
+            sys.upper(i) = i + 1 < n ? -1.0 - 0.2*std::cos(0.9*i) : 0;
+            sys.diag(i) = 2.6 + 0.5*std::sin(0.31*i);
+            sys.rhs(i) = std::cos(0.13*i) + 0.1*i;
+        }
+        Eigen::SparseMatrix<double> A(n, n);
+        std::vector<Eigen::Triplet<double>> t;
+        for (int i = 0; i < n; ++i)
+        {
+            t.emplace_back(i, i, sys.diag(i));
+            if (i > 0) t.emplace_back(i, i - 1, sys.lower(i));
+            if (i + 1 < n) t.emplace_back(i, i + 1, sys.upper(i));
+        }
+        A.setFromTriplets(t.begin(), t.end());
+        Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+        const Eigen::VectorXd ref = lu.solve(sys.rhs);
+
+        Eigen::VectorXd x(n + 1);
+        x(0) = -7;   // a segment of a larger vector: its head untouched
+        solveTridiagonalTwisted(sys, x.tail(n));
+        EXPECT_EQ(x(0), -7);
+        EXPECT_LT
+        (
+            (x.tail(n) - ref).lpNorm<Eigen::Infinity>(),
+            1e-13*ref.lpNorm<Eigen::Infinity>()
+        ) << "n = " << n;
+    }
 }
 
 
