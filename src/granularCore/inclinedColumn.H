@@ -42,18 +42,20 @@ Description
     order below two; a step that falls on a node (the usual case: a step at
     a round height on a uniform mesh) gives the cleanest convergence. The
     tridiagonal system is solved directly (the Thomas algorithm from both
-    ends, solveTridiagonalTwisted, O(N)); u is integrated with the trapezoid rule, piecewise across
-    breakpoints for the local model whose G jumps at a step.
+    ends, solveTridiagonalTwisted, O(N)); u is integrated with the
+    trapezoid rule, piecewise across breakpoints for the local model whose
+    G jumps at a step.
 
     Everything that depends only on the mesh, the material and C_i(z) (not
     on tan(theta) or lambda) is tabulated once, at construction: the node
     heights, the pieces of every dual cell with their length, the mean of
     sqrt(W) (W = P/(phi g cos(theta)), the pressure without its slope
     factor) and an index into the distinct C_i values (with d, rho and the
-    mixture law of each). A solve then evaluates Eqs. 8 and 9 once per
-    distinct C_i value, assembles the system by multiply-adds over the
-    pieces and runs the Thomas algorithm: no profile look-up, pressure
-    integral or allocation per cell.
+    mixture law of each), and the flux terms of the system. A solve then
+    evaluates Eqs. 8 and 9 once per distinct C_i value, assembles the
+    system by multiply-adds over the pieces and solves it: no profile
+    look-up, pressure integral or allocation per cell. The tables take
+    memory of O(N) per column and their set-up costs a few solves.
 
     The mesh is uniform (default) or graded towards the free surface with
     z = H (1 - (1 - s)^2), s uniform. In the local model G = G_loc ~
@@ -227,8 +229,8 @@ class inclinedColumn
     //- Node values of the result that the tables fix
     Eigen::VectorXd nodeCi_, nodeMu1_, nodeMu2_;
 
-    //- Trapezoid ends of the local u, cell by cell from the base (cell j
-    //  has the points [uEnd_[j-1], uEnd_[j]))
+    //- Trapezoid ends of the local u, in pairs, cell by cell from the
+    //  base (cell j has the points [uEnd_[j-1], uEnd_[j]))
     std::vector<uPoint> uPoints_;
     std::vector<int> uEnd_;
 
@@ -238,8 +240,8 @@ class inclinedColumn
     double minMu1_, minMu2_;
     std::vector<std::pair<double, double>> stepMu2_;
 
-    //- Index of the material of C_i (a new entry unless C_i equals the
-    //  last one added)
+    //- Index of the material of C_i (a new entry unless C_i equals one
+    //  of the last few added)
     int materialOf(double Ci);
 
     //- Build the tables
