@@ -16,6 +16,17 @@ larger than solve_bvp's, from a ladder of N, plain and with -richardson
 time includes both solves). Errors against the same reference, times
 in-process medians in the same run. The reference's own error is estimated
 as its difference from the Richardson extrapolation of 16000 and 32000.
+The ladder runs as one ngfColumn -batch process per case (one HDF5 file,
+one group per N); its in-process times are the solve of a set-up column
+(the solver's tables built once) and, beside it, a new solver's set-up with
+its solve.
+
+Before and after: the in-process solve time per cell against the numbers of
+resultsBefore.json (ngfColumn before its solve was tabulated, the same
+benchmark in an earlier run). Process against batch: the whole-process cost
+of one column (hyperfine, N = 400) against the cost per column of one
+-batch process over a sweep of SWEEP_COLUMNS slopes at N = 400 (hyperfine,
+with and without writing its HDF5 file).
 """
 import argparse
 import csv
@@ -84,19 +95,75 @@ def max_error(z, u, zref, uref):
     return float(np.max(np.abs(u - np.interp(z, zref, uref)))/uref[-1])
 
 
-def ngf_inprocess(case, N, repeats, extra=()):
+def ngf_inprocess_both(case, N, repeats, extra=()):
+    """In-process medians [s]: the solve, and a new solver's set-up with
+    its solve"""
     out = sh(["ngfColumn", "-case", case, "-nCells", str(N), "-benchmark", str(repeats),
               "-noWrite", "-quiet", *extra])
-    return float(re.search(r"Solve time: ([0-9.eE+-]+) us", out).group(1))*1e-6
+    solve = float(re.search(r"Solve time: ([0-9.eE+-]+) us", out).group(1))*1e-6
+    setup = re.search(r"Set-up and solve time: ([0-9.eE+-]+) us", out)
+    return solve, float(setup.group(1))*1e-6 if setup else None
+
+
+def ngf_inprocess(case, N, repeats, extra=()):
+    """In-process median of the solve [s]"""
+    return ngf_inprocess_both(case, N, repeats, extra)[0]
+
+
+def hyperfine_median(command, runs, js):
+    """Median wall time [s] of a command (hyperfine), or None without it"""
+    if not shutil.which("hyperfine"):
+        return None
+    sh(["hyperfine", "--runs", str(runs), "--warmup", "3", "-N", "--export-json", js, command])
+    return json.load(open(js))["results"][0]["median"]
 
 
 def ngf_process(case, N, runs):
-    if not shutil.which("hyperfine"):
-        return None
-    js = os.path.join(case, f"hyperfine{N}.json")
-    sh(["hyperfine", "--runs", str(runs), "--warmup", "3", "-N", "--export-json", js,
-        f"ngfColumn -case {case} -nCells {N} -noWrite -quiet"])
-    return json.load(open(js))["results"][0]["median"]
+    return hyperfine_median(f"ngfColumn -case {case} -nCells {N} -noWrite -quiet", runs,
+                            os.path.join(case, f"hyperfine{N}.json"))
+
+
+def write_batch(case, name, entries):
+    """system/<name> of the case: a batch dictionary of entries
+    (group -> {key: value or list})"""
+    def value(v):
+        return "(" + " ".join(str(x) for x in v) + ")" if isinstance(v, (list, tuple)) else str(v)
+    lines = ["FoamFile { version 2.0; format ascii; class dictionary; object %s; }" % name,
+             'output "postProcessing/%s.h5";' % name, "columns", "{"]
+    for group, keys in entries.items():
+        lines.append("    %s { %s }" % (group, " ".join(f"{k} {value(v)};" for k, v in keys.items())))
+    lines.append("}")
+    open(os.path.join(case, "system", name), "w").write("\n".join(lines) + "\n")
+    return f"system/{name}"
+
+
+def read_batch(case, name):
+    """Groups of a batch file: name -> (z, u, attributes)"""
+    import h5py
+    out = {}
+    with h5py.File(os.path.join(case, "postProcessing", name + ".h5")) as f:
+        for g in f:
+            attrs = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f[g].attrs.items()}
+            out[g] = (f[g]["z"][:], f[g]["u"][:], attrs) if "z" in f[g] else (None, None, attrs)
+    return out
+
+
+# Slopes of the process-against-batch sweep (N = 400)
+SWEEP_COLUMNS = 100
+
+
+def sweep_cost(case, theta_deg, runs):
+    """Cost per column [s] of one process per column against one -batch
+    process over SWEEP_COLUMNS slopes about theta_deg (hyperfine medians)"""
+    thetas = [round(theta_deg - 1 + 2*k/(SWEEP_COLUMNS - 1), 4) for k in range(SWEEP_COLUMNS)]
+    batch = write_batch(case, "sweepBatch", {"sweep": {"theta": thetas, "nCells": 400}})
+    res = {"columns": SWEEP_COLUMNS, "nCells": 400, "theta_deg": [thetas[0], thetas[-1]],
+           "process_s": ngf_process(case, 400, runs)}
+    for key, extra in (("batch_noWrite_s", " -noWrite"), ("batch_write_s", "")):
+        t = hyperfine_median(f"ngfColumn -case {case} -batch {batch} -quiet{extra}", max(3, runs//3),
+                             os.path.join(case, f"hyperfine_{key}.json"))
+        res[key] = t/SWEEP_COLUMNS if t else None
+    return res
 
 
 def bvp_study(col, zref, uref, tols, repeats, target):
@@ -135,23 +202,29 @@ LADDER = {"plain": ((), [int(round(100*2**(k/2))) for k in range(13)]),        #
           "richardson": (("-richardson",), [int(round(20*2**(k/2))) for k in range(11)])}   # 20 ... 640
 
 
-def ladder_repeats(N, quick):
-    """In-process repeats: about 0.5 s of solving per setting"""
-    return 20 if quick else int(min(20000, max(500, 8e6/N)))
+def ladder_repeats(quick):
+    """In-process repeats of every ladder setting (one -batch process)"""
+    return 20 if quick else 5000
 
 
 def ngf_ladder(case, zref, uref, quick):
-    """ngfColumn over LADDER (plain and -richardson): error against the
-    reference and in-process solve time of each N"""
+    """ngfColumn over LADDER (plain and -richardson), one -batch process:
+    error against the reference and in-process times of each N"""
+    entries = {method: dict({"nCells": Ns}, **({"richardson": "true"} if extra else {}))
+               for method, (extra, Ns) in LADDER.items()}
+    batch = write_batch(case, "ladderBatch", entries)
+    sh(["ngfColumn", "-case", case, "-batch", batch, "-benchmark", str(ladder_repeats(quick)),
+        "-quiet"])
+    groups = read_batch(case, "ladderBatch")
     out = {}
     for method, (extra, Ns) in LADDER.items():
         rows = []
-        for N in Ns:
-            sub = f"postProcessing/{method}{N}"
-            sh(["ngfColumn", "-case", case, "-nCells", str(N), "-quiet", "-output", sub, *extra])
-            z, u = read_profile(case, sub)
+        for k, N in enumerate(Ns):
+            z, u, a = groups[f"{method}_{k:0{len(str(len(Ns) - 1))}d}"]
+            assert int(a["nCells"]) == N
             rows.append({"N": N, "error": max_error(z, u, zref, uref),
-                         "solve_s": ngf_inprocess(case, N, ladder_repeats(N, quick), extra)})
+                         "solve_s": float(a["solveTime_us"])*1e-6,
+                         "setup_solve_s": float(a["setupSolveTime_us"])*1e-6})
         out[method] = rows
     return out
 
@@ -168,7 +241,8 @@ def strictly_matched(ladder, bvp_rows):
         ok = [r for r in rows if r["error"] <= b["error"]]
         if ok:
             m = min(ok, key=lambda r: r["solve_s"])
-            res[method] = dict(m, ratio=b["time_s"]/m["solve_s"])
+            res[method] = dict(m, ratio=b["time_s"]/m["solve_s"],
+                               ratio_setup=b["time_s"]/m["setup_solve_s"])
         else:
             res[method] = None
     return res
@@ -193,7 +267,8 @@ def strict_lines(cases):
               + ", ".join(str(n) for n in LADDER["richardson"][1]) + ", the extrapolation of N and 2N, "
               "timed with both solves). In-process medians, the same run, errors against the same reference "
               "(ngfColumn N = 32000; its own error, estimated against the Richardson extrapolation of 16000 "
-              "and 32000, in the last column).", "",
+              "and 32000, in the last column). Time and ratio: the solve of a set-up column; in brackets, a new "
+              "solver's set-up (its tables) with its solve.", "",
               "| case | solve_bvp tol | solve_bvp error | solve_bvp time | ngfColumn N (error, time) | ratio | "
               "ngfColumn -richardson N (error, time) | ratio | reference error |",
               "|---|---|---|---|---|---|---|---|---|"]
@@ -206,7 +281,8 @@ def strict_lines(cases):
                          f"{best['richardson']['error']:.1e} | - | {r['reference_error']:.1e} |")
             continue
         cell = lambda x: ("none in the ladder | -" if x is None else
-                          f"{x['N']} ({x['error']:.1e}, {x['solve_s']*1e6:.1f} us) | **{x['ratio']:.0f}x**")
+                          f"{x['N']} ({x['error']:.1e}, {x['solve_s']*1e6:.1f} us [{x['setup_solve_s']*1e6:.1f} us]) | "
+                          f"**{x['ratio']:.0f}x** [{x['ratio_setup']:.0f}x]")
         lines.append(f"| {name} | {m['tol']:.0e} | {m['bvp_error']:.1e} | {m['bvp_s']*1e3:.1f} ms | "
                      f"{cell(m['plain'])} | {cell(m['richardson'])} | {r['reference_error']:.1e} |")
     allN = sorted({n for v in LADDER.values() for n in v[1]})
@@ -218,6 +294,56 @@ def strict_lines(cases):
             d = {x["N"]: x for x in rows}
             lines.append(f"| {name} | {method} | " + " | ".join(
                 f"{d[n]['error']:.1e} ({d[n]['solve_s']*1e6:.1f} us)" if n in d else "" for n in allN) + " |")
+    return lines
+
+
+def before_after_lines(cases, machine):
+    """Markdown lines: in-process solve time per cell against
+    resultsBefore.json, the matched-accuracy ratio before and after, and
+    one process per column against one -batch process"""
+    here = os.path.dirname(os.path.abspath(__file__))
+    before = json.load(open(os.path.join(here, "resultsBefore.json")))
+    bm = before["machine"]
+    lines = ["", f"Before and after: in-process solve time per cell (median), this run against "
+             f"resultsBefore.json (ngfColumn at commit {before['commit']}, before its solve was tabulated; "
+             f"{bm['cpu']}, {bm['cores']} cores, load average {bm['loadavg_at_start'][0]:.2f} at its start; "
+             f"this run {machine['loadavg_at_start'][0]:.2f}: the machine is shared, so absolute times of "
+             "the two runs differ also by load, and the ratio to solve_bvp of the same run is the fairer "
+             "comparison). After: the solve of a set-up column, and a new solver's set-up with its solve.", "",
+             "| case | N | before: solve (per cell) | after: solve (per cell) | after: set-up + solve (per cell) | "
+             "speed-up of the solve |", "|---|---|---|---|---|---|"]
+    for name, r in cases.items():
+        old = {x["N"]: x for x in before["cases"][name]["ladder"]["plain"]}
+        for x in r["ladder"]["plain"]:
+            if x["N"] not in old or x["N"] not in (100, 400, 1131, 6400):
+                continue
+            o, N = old[x["N"]], x["N"]
+            lines.append(f"| {name} | {N} | {o['solve_s']*1e6:.1f} us ({o['solve_s']/N*1e9:.0f} ns) | "
+                         f"{x['solve_s']*1e6:.1f} us ({x['solve_s']/N*1e9:.0f} ns) | "
+                         f"{x['setup_solve_s']*1e6:.1f} us ({x['setup_solve_s']/N*1e9:.0f} ns) | "
+                         f"{o['solve_s']/x['solve_s']:.1f}x |")
+    lines += ["", "Strictly matched accuracy, plain ngfColumn (no -richardson), before and after:", "",
+              "| case | before: N, ratio | after: N, ratio (solve) | after: ratio (set-up + solve) |",
+              "|---|---|---|---|"]
+    for name, r in cases.items():
+        o, m = before["cases"][name]["strict"], r["strict"]
+        if not (o and o.get("plain") and m and m.get("plain")):
+            lines.append(f"| {name} | - | - | - |")
+            continue
+        lines.append(f"| {name} | {o['plain']['N']}, {o['plain']['ratio']:.0f}x | "
+                     f"{m['plain']['N']}, **{m['plain']['ratio']:.0f}x** | {m['plain']['ratio_setup']:.0f}x |")
+    lines += ["", f"Process against batch: the cost of one column (N = 400) as its own ngfColumn process, "
+              f"against one ngfColumn -batch process over {SWEEP_COLUMNS} slopes (hyperfine medians; "
+              "per column: the batch's time over the number of columns).", "",
+              "| case | slopes [deg] | process per column | batch, per column (no file) | "
+              "batch, per column (writing its HDF5) | process / batch |", "|---|---|---|---|---|---|"]
+    for name, r in cases.items():
+        c = r.get("sweep")
+        if not c or not c["process_s"]:
+            continue
+        lines.append(f"| {name} | {c['theta_deg'][0]}-{c['theta_deg'][1]} | {c['process_s']*1e3:.1f} ms | "
+                     f"{c['batch_noWrite_s']*1e3:.3f} ms | {c['batch_write_s']*1e3:.3f} ms | "
+                     f"{c['process_s']/c['batch_write_s']:.0f}x |")
     return lines
 
 
@@ -264,10 +390,10 @@ def main():
                     "-output", f"postProcessing/N{N}"])
                 z, u = read_profile(case, f"postProcessing/N{N}")
                 e = max_error(z, u, zref, uref)
-                t_in = ngf_inprocess(case, N, rep)
+                t_in, t_setup = ngf_inprocess_both(case, N, rep)
                 t_proc = ngf_process(case, N, runs)
-                r["ngfColumn"][N] = {"error": e, "solve_s": t_in, "process_s": t_proc,
-                                     "repeats": rep}
+                r["ngfColumn"][N] = {"error": e, "solve_s": t_in, "setup_solve_s": t_setup,
+                                     "process_s": t_proc, "repeats": rep}
                 print(f"    ngfColumn N {N}: solve {t_in*1e6:.1f} us, process "
                       f"{t_proc*1e3 if t_proc else float('nan'):.1f} ms, error {e:.2e}",
                       flush=True)
@@ -286,6 +412,9 @@ def main():
             r["reference_error"] = reference_error(case, uref)
             r["ladder"] = ngf_ladder(case, zref, uref, args.quick)
             r["strict"] = strictly_matched(r["ladder"], r["solve_bvp"])
+            r["sweep"] = sweep_cost(case, colargs["theta_deg"], runs)
+            print(f"    process {r['sweep']['process_s']}, batch per column {r['sweep']['batch_write_s']} s",
+                  flush=True)
             for method, rows in r["ladder"].items():
                 print(f"    {method}: " + ", ".join(f"N {x['N']} {x['error']:.1e} {x['solve_s']*1e6:.1f} us"
                                                     for x in rows), flush=True)
@@ -304,7 +433,8 @@ def main():
         for N, v in r["ngfColumn"].items():
             proc = f", process {v['process_s']*1e3:.1f} ms" if v["process_s"] else ""
             lines.append(f"| {name} | ngfColumn | N = {N} | {v['error']:.2e} | "
-                         f"solve {v['solve_s']*1e6:.1f} us{proc} |")
+                         f"solve {v['solve_s']*1e6:.1f} us (set-up + solve {v['setup_solve_s']*1e6:.1f} us)"
+                         f"{proc} |")
         for b in r["solve_bvp"]:
             err = f"{b['error']:.2e}" + ("" if b["status"] == 0 else f" (failed: {b['message']})")
             lines.append(f"| {name} | solve_bvp | tol = {b['tol']:.0e} | {err} | "
@@ -317,6 +447,7 @@ def main():
         else:
             lines.append(f"| {name} | ratio | no solve_bvp tolerance reached ngfColumn's N = 400 error | | |")
     lines += strict_lines(results["cases"])
+    lines += before_after_lines(results["cases"], results["machine"])
     text = "\n".join(lines) + "\n"
     print(text)
     if not args.quick:
