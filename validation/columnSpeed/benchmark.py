@@ -26,7 +26,8 @@ resultsBefore.json (ngfColumn before its solve was tabulated, the same
 benchmark in an earlier run). Process against batch: the whole-process cost
 of one column (hyperfine, N = 400) against the cost per column of one
 -batch process over a sweep of SWEEP_COLUMNS slopes at N = 400 (hyperfine,
-with and without writing its HDF5 file).
+with and without writing its HDF5 file), and the marginal cost of a column
+in a batch (the difference of SWEEP_COLUMNS_LARGE and SWEEP_COLUMNS slopes).
 """
 import argparse
 import csv
@@ -148,53 +149,30 @@ def read_batch(case, name):
     return out
 
 
-# Slopes of the process-against-batch sweep (N = 400)
+# Slopes of the process-against-batch sweeps (N = 400): two sizes, so that
+# the cost of one more column in a batch shows apart from the start-up
 SWEEP_COLUMNS = 100
+SWEEP_COLUMNS_LARGE = 1000
 
 
 def sweep_cost(case, theta_deg, runs):
     """Cost per column [s] of one process per column against one -batch
-    process over SWEEP_COLUMNS slopes about theta_deg (hyperfine medians)"""
-    thetas = [round(theta_deg - 1 + 2*k/(SWEEP_COLUMNS - 1), 4) for k in range(SWEEP_COLUMNS)]
-    batch = write_batch(case, "sweepBatch", {"sweep": {"theta": thetas, "nCells": 400}})
-    res = {"columns": SWEEP_COLUMNS, "nCells": 400, "theta_deg": [thetas[0], thetas[-1]],
-           "process_s": ngf_process(case, 400, runs)}
-    for key, extra in (("batch_noWrite_s", " -noWrite"), ("batch_write_s", "")):
-        t = hyperfine_median(f"ngfColumn -case {case} -batch {batch} -quiet{extra}", max(3, runs//3),
-                             os.path.join(case, f"hyperfine_{key}.json"))
-        res[key] = t/SWEEP_COLUMNS if t else None
+    process over SWEEP_COLUMNS slopes about theta_deg (hyperfine medians),
+    and the marginal cost of a column from SWEEP_COLUMNS_LARGE slopes"""
+    res = {"columns": SWEEP_COLUMNS, "columns_large": SWEEP_COLUMNS_LARGE, "nCells": 400,
+           "theta_deg": [theta_deg - 1, theta_deg + 1], "process_s": ngf_process(case, 400, runs)}
+    total = {}
+    for n in (SWEEP_COLUMNS, SWEEP_COLUMNS_LARGE):
+        thetas = [round(theta_deg - 1 + 2*k/(n - 1), 5) for k in range(n)]
+        batch = write_batch(case, f"sweepBatch{n}", {"sweep": {"theta": thetas, "nCells": 400}})
+        for key, extra in (("noWrite", " -noWrite"), ("write", "")):
+            total[n, key] = hyperfine_median(f"ngfColumn -case {case} -batch {batch} -quiet{extra}",
+                                             max(3, runs//3), os.path.join(case, f"hyperfine_{n}{key}.json"))
+    for key in ("noWrite", "write"):
+        t, tl = total[SWEEP_COLUMNS, key], total[SWEEP_COLUMNS_LARGE, key]
+        res[f"batch_{key}_s"] = t/SWEEP_COLUMNS if t else None
+        res[f"marginal_{key}_s"] = (tl - t)/(SWEEP_COLUMNS_LARGE - SWEEP_COLUMNS) if t and tl else None
     return res
-
-
-def bvp_study(col, zref, uref, tols, repeats, target):
-    """solve_bvp from loose to tight tolerance, until one tolerance beyond
-    the first that matches the target error (or the list ends)."""
-    rows = []
-    matched = False
-    for tol in tols:
-        if matched:
-            break
-        times, sol = [], None
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            for _ in range(repeats):
-                t0 = time.perf_counter()
-                sol = col.solve(tol)
-                times.append(time.perf_counter() - t0)
-                if not sol.success:
-                    break   # a failure is not repeated
-        row = {"tol": tol, "time_s": statistics.median(times), "status": int(sol.status),
-               "message": sol.message, "nodes": int(sol.x.size)}
-        # scored even when solve_bvp reports failure (it stops at max_nodes
-        # on a C_i step while its profile is already accurate); only a
-        # converged solve counts for the matched-accuracy ratio
-        row["error"] = max_error(zref, sol.sol(zref)[2], zref, uref)
-        matched = sol.success and row["error"] <= target
-        rows.append(row)
-        print(f"    solve_bvp tol {tol:.0e}: {row['time_s']*1e3:9.2f} ms, "
-              f"error {row['error']:.2e}" + ("" if sol.success else " FAILED: " + sol.message),
-              flush=True)
-    return rows
 
 
 # N in steps of sqrt(2) (the matched N is at most 1.41x the needed one)
@@ -333,16 +311,20 @@ def before_after_lines(cases, machine):
         lines.append(f"| {name} | {o['plain']['N']}, {o['plain']['ratio']:.0f}x | "
                      f"{m['plain']['N']}, **{m['plain']['ratio']:.0f}x** | {m['plain']['ratio_setup']:.0f}x |")
     lines += ["", f"Process against batch: the cost of one column (N = 400) as its own ngfColumn process, "
-              f"against one ngfColumn -batch process over {SWEEP_COLUMNS} slopes (hyperfine medians; "
-              "per column: the batch's time over the number of columns).", "",
-              "| case | slopes [deg] | process per column | batch, per column (no file) | "
-              "batch, per column (writing its HDF5) | process / batch |", "|---|---|---|---|---|---|"]
+              f"against one ngfColumn -batch process over {SWEEP_COLUMNS} slopes (hyperfine medians of the "
+              "whole process; per column: its time over the number of columns; the batch reads the case once, "
+              "sets up and solves every column, and writes one HDF5 file). Marginal: one more column, from "
+              f"the difference of the {SWEEP_COLUMNS_LARGE}- and {SWEEP_COLUMNS}-column batches.", "",
+              f"| case | slopes [deg] | process per column | batch of {SWEEP_COLUMNS}, per column: no file, "
+              "writing | marginal column: no file, writing | process / batch (writing) |",
+              "|---|---|---|---|---|---|"]
     for name, r in cases.items():
         c = r.get("sweep")
         if not c or not c["process_s"]:
             continue
-        lines.append(f"| {name} | {c['theta_deg'][0]}-{c['theta_deg'][1]} | {c['process_s']*1e3:.1f} ms | "
-                     f"{c['batch_noWrite_s']*1e3:.3f} ms | {c['batch_write_s']*1e3:.3f} ms | "
+        lines.append(f"| {name} | {c['theta_deg'][0]:g}-{c['theta_deg'][1]:g} | {c['process_s']*1e3:.1f} ms | "
+                     f"{c['batch_noWrite_s']*1e3:.2f} ms, {c['batch_write_s']*1e3:.2f} ms | "
+                     f"{c['marginal_noWrite_s']*1e3:.3f} ms, {c['marginal_write_s']*1e3:.3f} ms | "
                      f"{c['process_s']/c['batch_write_s']:.0f}x |")
     return lines
 

@@ -593,8 +593,19 @@ int runBatch(const argList& args)
         }
         runs.emplace_back(new columnRun);
         runInput.push_back(in.get());
-        setUp(*runs.back(), *in, b.o);
-        solve(*runs.back(), repeats);
+        columnRun& c = *runs.back();
+        setUp(c, *in, b.o);
+        solve(c, repeats);
+
+        // Keep the profile, not the solver's tables and workspace: their
+        // memory goes to the next column
+        c.column.reset();
+        c.extrapolated.reset();
+        c.r.system = granularCore::tridiagonalSystem();
+        c.r.coeffA.resize(0);
+        c.r.coeffB.resize(0);
+        c.rCoarse = granularCore::columnResult();
+        c.rFine = granularCore::columnResult();
     }
     const double totalS = std::chrono::duration<double>
     (
