@@ -507,24 +507,29 @@ double inclinedColumn::weight(double a, double b) const
 }
 
 
-double inclinedColumn::pressure(double z, double rho) const
+double inclinedColumn::pressure(double z, double rho, double pg) const
 {
     const double P =
         settings_.pressure == columnSettings::pressureModel::lithostatic
-      ? pg_*weight(z, settings_.H)
-      : pg_*solidFraction(z)*rho*(settings_.H - z);
+      ? pg*weight(z, settings_.H)
+      : pg*solidFraction(z)*rho*(settings_.H - z);
     return P > 0 ? P : 0;    // round-off at the free surface
 }
 
 
-inclinedColumn::pointState inclinedColumn::at(double z, double Ci) const
+inclinedColumn::pointState inclinedColumn::at
+(
+    double z,
+    double Ci,
+    double pg
+) const
 {
     pointState s;
     s.Ci = Ci;
     s.d = mixture_.diameter(Ci);
     s.rho = mixture_.density(Ci);
     s.law = mixture_.law(Ci);
-    s.P = pressure(z, s.rho);
+    s.P = pressure(z, s.rho, pg);
     return s;
 }
 
@@ -590,15 +595,21 @@ columnSettings::baseFluidity baseFluidityFromName
 
 double inclinedColumn::baseLocalFluidity() const
 {
-    const pointState s = at(0, concentration_.valueAbove(0));
-    return localFluidity(mu_, s.P, s.rho, s.d, s.law);
+    return baseLocalFluidity(mu_, pg_);
+}
+
+
+double inclinedColumn::baseLocalFluidity(double mu, double pg) const
+{
+    const pointState s = at(0, concentration_.valueAbove(0), pg);
+    return localFluidity(mu, s.P, s.rho, s.d, s.law);
 }
 
 
 void inclinedColumn::assemble(tridiagonalSystem& sys, double G0) const
 {
     Eigen::VectorXd k, kf;
-    assemble(sys, G0, k, kf);
+    assemble(sys, G0, k, kf, mu_, pg_, settings_.lambda);
     sys.lower = fluxLower_;
     sys.upper = fluxUpper_;
 }
@@ -609,22 +620,25 @@ void inclinedColumn::assemble
     tridiagonalSystem& sys,
     double G0,
     Eigen::VectorXd& k,
-    Eigen::VectorXd& kf
+    Eigen::VectorXd& kf,
+    double mu,
+    double pg,
+    double lambda
 ) const
 {
     const int o =
         settings_.base == columnSettings::baseFluidity::zeroGradient ? 1 : 0;
 
     // Per C_i value: 1/xi^2 (Eq. 9) and (1/xi^2) G_loc/sqrt(W) (Eq. 8)
-    const double sqrtPg = std::sqrt(pg_);
+    const double sqrtPg = std::sqrt(pg);
     const Eigen::Index nMat = Eigen::Index(materials_.size());
     k.resize(nMat);
     kf.resize(nMat);
     for (Eigen::Index m = 0; m < nMat; ++m)
     {
         const material& mat = materials_[m];
-        k(m) = inverseXiSquared(mu_, mat.law.mu1, settings_.lambda, mat.d);
-        kf(m) = k(m)*localFluidity(mu_, 1, mat.rho, mat.d, mat.law)*sqrtPg;
+        k(m) = inverseXiSquared(mu, mat.law.mu1, lambda, mat.d);
+        kf(m) = k(m)*localFluidity(mu, 1, mat.rho, mat.d, mat.law)*sqrtPg;
     }
 
     // The flux terms' diagonal, then int (1/xi^2) and int (1/xi^2) G_loc
@@ -648,16 +662,59 @@ void inclinedColumn::assemble
 
 void inclinedColumn::solve(columnResult& r) const
 {
+    solveWith(r, mu_, pg_, settings_.lambda);
+}
+
+
+void inclinedColumn::solve
+(
+    columnResult& r,
+    double theta,
+    double lambda
+) const
+{
+    columnSettings s = settings_;
+    s.theta = theta;
+    s.lambda = lambda;
+    s.validate();
+    if ((lambda > 0) != (settings_.lambda > 0))
+    {
+        throw inputError
+        (
+            "lambda",
+            "must be > 0 on a column set up with lambda > 0 and 0 on one set"
+            " up with 0 (the local and the NGF model have other tables), got "
+          + std::to_string(lambda)
+        );
+    }
+    // mu and pg as in the constructor
+    solveWith
+    (
+        r,
+        std::tan(theta),
+        (solidFraction_ ? 1 : settings_.phi)*settings_.g*std::cos(theta),
+        lambda
+    );
+}
+
+
+void inclinedColumn::solveWith
+(
+    columnResult& r,
+    double mu,
+    double pg,
+    double lambda
+) const
+{
     const int N = settings_.nCells;
     const double H = settings_.H;
-    const double mu = mu_;
 
     // Node values from the tables
     r.z = z_;
     r.Ci = nodeCi_;
     r.mu1 = nodeMu1_;
     r.mu2 = nodeMu2_;
-    r.P = pg_*nodeW_;
+    r.P = pg*nodeW_;
     r.status = columnStatus::flowing;
     r.zNoSteadyState = 0;
     const auto zeroProfile = [&r, N]()
@@ -712,7 +769,7 @@ void inclinedColumn::solve(columnResult& r) const
     r.I.resize(N + 1);
     r.u.resize(N + 1);
     r.u(0) = 0;
-    if (settings_.lambda > 0)
+    if (lambda > 0)
     {
         // NGF: solve (1/xi^2) G - G'' = (1/xi^2) G_loc
         // with the fixed off-diagonals of the tables
@@ -720,9 +777,9 @@ void inclinedColumn::solve(columnResult& r) const
             settings_.base == columnSettings::baseFluidity::zeroGradient;
         const double G0 =
             settings_.base == columnSettings::baseFluidity::local
-          ? baseLocalFluidity() : 0;
+          ? baseLocalFluidity(mu, pg) : 0;
         tridiagonalSystem& sys = r.system;
-        assemble(sys, G0, r.coeffA, r.coeffB);
+        assemble(sys, G0, r.coeffA, r.coeffB, mu, pg, lambda);
         const Eigen::Index n = sys.diag.size();
         sys.scratchC.resize(n);
         sys.scratchD.resize(n);
@@ -746,7 +803,7 @@ void inclinedColumn::solve(columnResult& r) const
         // Local mu(I): G = G_loc pointwise (Eq. 8, G_loc/sqrt(W) per C_i
         // value); u by the trapezoid rule on the mesh refined by the steps,
         // with one-sided values at each step
-        const double sqrtPg = std::sqrt(pg_);
+        const double sqrtPg = std::sqrt(pg);
         const Eigen::Index nMat = Eigen::Index(materials_.size());
         Eigen::VectorXd& f = r.coeffA;
         f.resize(nMat);
@@ -776,7 +833,7 @@ void inclinedColumn::solve(columnResult& r) const
 
     // Shear rate (Eq. 6) and inertial number I = gammaDot d sqrt(rho/P) at
     // the nodes (at the free surface, at the centre of the top half-cell)
-    const double invSqrtPg = 1/std::sqrt(pg_);
+    const double invSqrtPg = 1/std::sqrt(pg);
     r.gammaDot = mu*r.G;
     r.I = (invSqrtPg*r.gammaDot).cwiseProduct(nodeIScale_);
 

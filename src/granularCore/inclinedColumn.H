@@ -55,7 +55,9 @@ Description
     evaluates Eqs. 8 and 9 once per distinct C_i value, assembles the
     system by multiply-adds over the pieces and solves it: no profile
     look-up, pressure integral or allocation per cell. The tables take
-    memory of O(N) per column and their set-up costs a few solves.
+    memory of O(N) per column and their set-up costs a few solves; they
+    serve every slope and lambda (solve(result, theta, lambda)), so that a
+    sweep over these sets up once.
 
     The mesh is uniform (default) or graded towards the free surface with
     z = H (1 - (1 - s)^2), s uniform. In the local model G = G_loc ~
@@ -254,11 +256,23 @@ class inclinedColumn
         muILaw law;
     };
 
-    pointState at(double z, double Ci) const;
+    pointState at(double z, double Ci, double pg) const;
 
-    //- Pressure at z for grain density rho (used by the local-density
-    //  pressure model only)
-    double pressure(double z, double rho) const;
+    //- Pressure at z for grain density rho (rho used by the local-density
+    //  pressure model only) and pg (phi g cos(theta), or g cos(theta))
+    double pressure(double z, double rho, double pg) const;
+
+    //- baseLocalFluidity at mu = tan(theta) and pg
+    double baseLocalFluidity(double mu, double pg) const;
+
+    //- solve at mu = tan(theta), pg and lambda
+    void solveWith
+    (
+        columnResult& r,
+        double mu,
+        double pg,
+        double lambda
+    ) const;
 
     //- Integral of the grain density rho over [a, b] (of phi rho with a
     //  solid fraction profile: exact for the piecewise-linear profiles)
@@ -303,13 +317,17 @@ public:
 
 private:
 
-    //- assemble with the per-C_i coefficient workspace k, kf
+    //- assemble with the per-C_i coefficient workspace k, kf, at
+    //  mu = tan(theta), pg and lambda
     void assemble
     (
         tridiagonalSystem& sys,
         double G0,
         Eigen::VectorXd& k,
-        Eigen::VectorXd& kf
+        Eigen::VectorXd& kf,
+        double mu,
+        double pg,
+        double lambda
     ) const;
 
 public:
@@ -320,6 +338,12 @@ public:
 
     //- Solve; result storage is reused when already of the right size
     void solve(columnResult& result) const;
+
+    //- Solve at another slope theta [rad] and lambda on the same tables
+    //  (the result equals that of a column constructed with them). lambda
+    //  must be > 0 if the column's is, and 0 if it is 0; out of range:
+    //  inputError naming "theta" or "lambda".
+    void solve(columnResult& result, double theta, double lambda) const;
 
     columnResult solve() const
     {

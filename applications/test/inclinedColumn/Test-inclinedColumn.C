@@ -15,6 +15,7 @@
 #include "richardsonColumn.H"
 #include "fluidity.H"
 #include "inputError.H"
+#include "inputErrorKey.H"
 
 #include <Eigen/Sparse>
 #include <gtest/gtest.h>
@@ -235,6 +236,70 @@ TEST(ngf, approachesLocalModelAsLambdaVanishes)
         previous = rel;
     }
     EXPECT_LT(previous, 0.02);
+}
+
+
+TEST(tables, anotherSlopeAndLambdaOnTheSameTablesEqualANewColumn)
+{
+    // A column's tables serve every slope and lambda: the result equals,
+    // bit for bit, that of a column constructed at that slope and lambda
+    const creepCase c;
+    using base = columnSettings::baseFluidity;
+    for (const base b : {base::zero, base::local, base::zeroGradient})
+    {
+        for (const double lambda0 : {0.0, 0.4})
+        {
+            columnSettings s;
+            s.theta = 16*deg;
+            s.H = 0.1;
+            s.nCells = 97;
+            s.lambda = lambda0;
+            s.base = b;
+            s.grading = columnSettings::meshGrading::surface;
+            const inclinedColumn shared(c.mixture, c.C, s);
+            for (const double thetaDeg : {15.0, 18.0, 21.0, 30.0})
+            {
+                const double lambda = lambda0 > 0 ? 0.7 : 0;
+                columnSettings t = s;
+                t.theta = thetaDeg*deg;
+                t.lambda = lambda;
+                const columnResult fresh = inclinedColumn(c.mixture, c.C, t).solve();
+                columnResult r;
+                shared.solve(r, thetaDeg*deg, lambda);
+                ASSERT_EQ(int(r.status), int(fresh.status)) << thetaDeg;
+                EXPECT_EQ(r.message, fresh.message);
+                EXPECT_EQ(r.zNoSteadyState, fresh.zNoSteadyState);
+                for (const auto& v :
+                {
+                    std::make_pair(&r.u, &fresh.u), std::make_pair(&r.G, &fresh.G),
+                    std::make_pair(&r.I, &fresh.I), std::make_pair(&r.P, &fresh.P),
+                    std::make_pair(&r.gammaDot, &fresh.gammaDot)
+                })
+                {
+                    EXPECT_TRUE(*v.first == *v.second) << thetaDeg << " deg";
+                }
+            }
+            // The other model's lambda, or a slope out of range: refused
+            EXPECT_EQ
+            (
+                rockIceTest::keyOf([&]
+                {
+                    columnResult r;
+                    shared.solve(r, 16*deg, lambda0 > 0 ? 0 : 0.4);
+                }),
+                "lambda"
+            );
+            EXPECT_EQ
+            (
+                rockIceTest::keyOf([&]
+                {
+                    columnResult r;
+                    shared.solve(r, 95*deg, lambda0);
+                }),
+                "theta"
+            );
+        }
+    }
 }
 
 

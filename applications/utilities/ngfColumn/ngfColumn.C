@@ -71,7 +71,10 @@ Description
     lambda and nCells may be lists, and concentrations a dictionary of
     C_i(z) profiles; the entry then stands for every combination, in
     groups <entry>_<k> (k counts with nCells fastest, then lambda, theta
-    and the profiles; the group's attributes give its values).
+    and the profiles; the group's attributes give its values). Columns of
+    one case, nCells and C_i(z) share one solver's tables across theta and
+    lambda (granularCore::inclinedColumn); the results are those of the
+    single runs.
 
     \verbatim
     // system/columnBatch (ngfColumn -batch system/columnBatch)
@@ -129,6 +132,7 @@ Usage
 #include <cmath>
 #include <iomanip>
 #include <map>
+#include <tuple>
 #include <memory>
 #include <sstream>
 
@@ -171,7 +175,10 @@ struct columnRun
     granularCore::columnSettings s;
     std::unique_ptr<granularCore::concentrationProfile> C, phi;
     std::unique_ptr<granularCore::mixtureRheology> mixture;
-    std::unique_ptr<granularCore::inclinedColumn> column;
+    std::shared_ptr<const granularCore::inclinedColumn> column;
+
+    //- column holds the tables of another column (of other theta, lambda)
+    bool sharedTables = false;
     std::unique_ptr<granularCore::richardsonColumn> extrapolated;
     bool richardson = false;
     granularCore::columnResult r, rCoarse, rFine;
@@ -183,7 +190,16 @@ struct columnRun
 };
 
 
-void setUp(columnRun& c, const columnInput& input, const overrides& o)
+//- Set up c from its input and overrides; tables (optional): a column of
+//  the same case, mesh and C_i(z) (of any theta, lambda of the same model)
+//  whose tables c may share unless it extrapolates
+void setUp
+(
+    columnRun& c,
+    const columnInput& input,
+    const overrides& o,
+    const std::shared_ptr<const granularCore::inclinedColumn>& tables = nullptr
+)
 {
     const dictionary& columnDict = input.columnDict();
 
@@ -230,16 +246,24 @@ void setUp(columnRun& c, const columnInput& input, const overrides& o)
         o.richardson
      || columnDict.getOrDefault<bool>("richardson", false);
 
-    c.column.reset
-    (
-        checkedInput(columnDict, [&]
-        {
-            return new granularCore::inclinedColumn
-            (
-                *c.mixture, *c.C, c.s, c.phi.get()
-            );
-        })
-    );
+    if (tables && !c.richardson)
+    {
+        c.column = tables;
+        c.sharedTables = true;
+    }
+    else
+    {
+        c.column.reset
+        (
+            checkedInput(columnDict, [&]
+            {
+                return new granularCore::inclinedColumn
+                (
+                    *c.mixture, *c.C, c.s, c.phi.get()
+                );
+            })
+        );
+    }
     if (c.richardson)
     {
         c.extrapolated.reset
@@ -277,6 +301,10 @@ void solve(columnRun& c, label repeats)
         if (c.extrapolated)
         {
             c.extrapolated->solve(c.r, c.rCoarse, c.rFine);
+        }
+        else if (c.sharedTables)
+        {
+            c.column->solve(c.r, c.s.theta, c.s.lambda);
         }
         else
         {
@@ -578,12 +606,19 @@ int runBatch(const argList& args)
             << "No columns in " << batchFile << nl << exit(FatalIOError);
     }
 
-    // Set up and solve every column; the input of a case is read once
+    // Set up and solve every column. The input of a case is read once; the
+    // columns of one case, nCells and C_i(z) share one column's tables
+    // across theta and lambda (of one model: local or NGF), kept until the
+    // last column that uses them.
+    const auto t0 = std::chrono::steady_clock::now();
     std::map<std::pair<std::string, std::string>, std::unique_ptr<columnInput>>
         inputs;
-    std::vector<std::unique_ptr<columnRun>> runs;
+    using tableKey =
+        std::tuple<const columnInput*, label, const dictionary*, bool>;
     std::vector<const columnInput*> runInput;
-    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<tableKey> keys;
+    std::vector<bool> canShare;
+    std::map<tableKey, label> uses;
     for (const batchColumn& b : list)
     {
         std::unique_ptr<columnInput>& in = inputs[{b.caseDir, b.columnFile}];
@@ -591,14 +626,55 @@ int runBatch(const argList& args)
         {
             in.reset(new columnInput(b.caseDir, b.columnFile));
         }
-        runs.emplace_back(new columnRun);
         runInput.push_back(in.get());
-        columnRun& c = *runs.back();
-        setUp(c, *in, b.o);
-        solve(c, repeats);
+        const double lambda = b.o.lambda ? b.o.lambdaValue : in->props().lambda();
+        keys.emplace_back
+        (
+            in.get(), b.o.nCells ? b.o.nCellsValue : -1, b.o.concentration,
+            lambda > 0
+        );
+        canShare.push_back
+        (
+            !b.o.richardson
+         && !in->columnDict().getOrDefault<bool>("richardson", false)
+        );
+        if (canShare.back())
+        {
+            ++uses[keys.back()];
+        }
+    }
 
-        // Keep the profile, not the solver's tables and workspace: their
-        // memory goes to the next column
+    std::map<tableKey, std::shared_ptr<const granularCore::inclinedColumn>>
+        tables;
+    std::vector<std::unique_ptr<columnRun>> runs;
+    for (std::size_t k = 0; k < list.size(); ++k)
+    {
+        runs.emplace_back(new columnRun);
+        columnRun& c = *runs.back();
+        const columnInput& in = *runInput[k];
+        if (canShare[k])
+        {
+            std::shared_ptr<const granularCore::inclinedColumn>& t =
+                tables[keys[k]];
+            setUp(c, in, list[k].o, t);
+            t = c.column;
+        }
+        else
+        {
+            setUp(c, in, list[k].o);
+        }
+        checkedInput(in.columnDict(), [&]
+        {
+            solve(c, repeats);
+            return 0;
+        });
+
+        // Keep the profile, not the solver's workspace (nor its tables,
+        // once the last column that shares them is solved)
+        if (canShare[k] && --uses[keys[k]] == 0)
+        {
+            tables.erase(keys[k]);
+        }
         c.column.reset();
         c.extrapolated.reset();
         c.r.system = granularCore::tridiagonalSystem();
