@@ -175,6 +175,37 @@ def sweep_cost(case, theta_deg, runs):
     return res
 
 
+def bvp_study(col, zref, uref, tols, repeats, target):
+    """solve_bvp from loose to tight tolerance, until one tolerance beyond
+    the first that matches the target error (or the list ends)."""
+    rows = []
+    matched = False
+    for tol in tols:
+        if matched:
+            break
+        times, sol = [], None
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            for _ in range(repeats):
+                t0 = time.perf_counter()
+                sol = col.solve(tol)
+                times.append(time.perf_counter() - t0)
+                if not sol.success:
+                    break   # a failure is not repeated
+        row = {"tol": tol, "time_s": statistics.median(times), "status": int(sol.status),
+               "message": sol.message, "nodes": int(sol.x.size)}
+        # scored even when solve_bvp reports failure (it stops at max_nodes
+        # on a C_i step while its profile is already accurate); only a
+        # converged solve counts for the matched-accuracy ratio
+        row["error"] = max_error(zref, sol.sol(zref)[2], zref, uref)
+        matched = sol.success and row["error"] <= target
+        rows.append(row)
+        print(f"    solve_bvp tol {tol:.0e}: {row['time_s']*1e3:9.2f} ms, "
+              f"error {row['error']:.2e}" + ("" if sol.success else " FAILED: " + sol.message),
+              flush=True)
+    return rows
+
+
 # N in steps of sqrt(2) (the matched N is at most 1.41x the needed one)
 LADDER = {"plain": ((), [int(round(100*2**(k/2))) for k in range(13)]),        # 100 ... 6400
           "richardson": (("-richardson",), [int(round(20*2**(k/2))) for k in range(11)])}   # 20 ... 640
