@@ -41,9 +41,23 @@ Description
     free surface (P -> 0, where G_loc has an infinite slope) reduces the
     order below two; a step that falls on a node (the usual case: a step at
     a round height on a uniform mesh) gives the cleanest convergence. The
-    tridiagonal system is solved directly (Thomas algorithm, O(N)) on Eigen
-    vectors; u is integrated with the trapezoid rule, piecewise across
-    breakpoints for the local model whose G jumps at a step.
+    tridiagonal system is solved directly (the Thomas algorithm from both
+    ends, solveTridiagonalTwisted, O(N)); u is integrated with the
+    trapezoid rule, piecewise across breakpoints for the local model whose
+    G jumps at a step.
+
+    Everything that depends only on the mesh, the material and C_i(z) (not
+    on tan(theta) or lambda) is tabulated once, at construction: the node
+    heights, the pieces of every dual cell with their length, the mean of
+    sqrt(W) (W = P/(phi g cos(theta)), the pressure without its slope
+    factor) and an index into the distinct C_i values (with d, rho and the
+    mixture law of each), and the flux terms of the system. A solve then
+    evaluates Eqs. 8 and 9 once per distinct C_i value, assembles the
+    system by multiply-adds over the pieces and solves it: no profile
+    look-up, pressure integral or allocation per cell. The tables take
+    memory of O(N) per column and their set-up costs a few solves; they
+    serve every slope and lambda (solve(result, theta, lambda)), so that a
+    sweep over these sets up once.
 
     The mesh is uniform (default) or graded towards the free surface with
     z = H (1 - (1 - s)^2), s uniform. In the local model G = G_loc ~
@@ -65,6 +79,7 @@ Description
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace granularCore
@@ -116,6 +131,16 @@ struct tridiagonalSystem
 //  larger vector.
 void solveTridiagonal(tridiagonalSystem& s, Eigen::Ref<Eigen::VectorXd> x);
 
+//- The same by the Thomas algorithm run from both ends at once (twisted
+//  factorisation, meeting in the middle row): the two halves' recurrences
+//  overlap in the processor. For diagonally dominant systems (as the NGF
+//  matrix); inclinedColumn's solve uses it.
+void solveTridiagonalTwisted
+(
+    tridiagonalSystem& s,
+    Eigen::Ref<Eigen::VectorXd> x
+);
+
 
 enum class columnStatus { flowing, staticLayer, noSteadyState };
 
@@ -133,9 +158,12 @@ struct columnResult
     //- Node values, base (index 0) to free surface (index N)
     Eigen::VectorXd z, Ci, P, mu1, mu2, G, gammaDot, I, u;
 
-    //- Workspace of the NGF solve (reused: a repeated solve of the same
-    //  size allocates nothing)
+    //- Workspace of the solve (reused: a repeated solve of the same size
+    //  allocates nothing): the NGF system's diagonal and right-hand side
+    //  (its off-diagonals are fixed, in the column's tables) and two
+    //  coefficients per distinct C_i value
     tridiagonalSystem system;
+    Eigen::VectorXd coeffA, coeffB;
 };
 
 
@@ -158,6 +186,69 @@ class inclinedColumn
     //- Concentration steps strictly inside the layer, ascending
     std::vector<double> steps_;
 
+    // Tables of the mesh and the material (independent of theta, lambda)
+
+    //- One C_i value: its diameter, density and mixture law
+    struct material
+    {
+        double Ci, d, rho;
+        muILaw law;
+    };
+
+    //- The pieces of one dual cell with one material (pieces lie between
+    //  the cell's ends, its midpoint and the concentration steps): the
+    //  unknown, the material, the summed length and the summed
+    //  length x mean of sqrt(W) over the pieces
+    struct piece
+    {
+        int unknown;
+        int mat;
+        double len, lenSqrtW;
+    };
+
+    //- One end of a trapezoid of the local model's u (node or step side)
+    struct uPoint
+    {
+        double z, sqrtW;
+        int mat;
+    };
+
+    std::vector<material> materials_;
+
+    //- Node heights; per node: material (C_i from above, below at the
+    //  surface), W and d sqrt(rho/W) (0 where W = 0; at the surface W is
+    //  taken at the centre of the top half-cell)
+    Eigen::VectorXd z_, nodeW_, nodeSqrtW_, nodeIScale_;
+    std::vector<int> nodeMat_;
+
+    //- The NGF assembly: pieces (merged per unknown and material) from
+    //  the free surface down; the fixed part of the system (the flux
+    //  terms: off-diagonals and their share of the diagonal); and
+    //  1/(z_{j+1} - z_j) per cell
+    std::vector<piece> pieces_;
+    Eigen::VectorXd fluxLower_, fluxDiag_, fluxUpper_, invH_;
+
+    //- Node values of the result that the tables fix
+    Eigen::VectorXd nodeCi_, nodeMu1_, nodeMu2_;
+
+    //- Trapezoid ends of the local u, in pairs, cell by cell from the
+    //  base (cell j has the points [uEnd_[j-1], uEnd_[j]))
+    std::vector<uPoint> uPoints_;
+    std::vector<int> uEnd_;
+
+    //- Smallest mu1bar and mu2bar over the nodes and both sides of every
+    //  step, and the step sides (height, mu2bar) for the lowest-acceleration
+    //  search
+    double minMu1_, minMu2_;
+    std::vector<std::pair<double, double>> stepMu2_;
+
+    //- Index of the material of C_i (a new entry unless C_i equals one
+    //  of the last few added)
+    int materialOf(double Ci);
+
+    //- Build the tables
+    void tabulate();
+
     //- Quantities at one point of the layer
     struct pointState
     {
@@ -165,11 +256,23 @@ class inclinedColumn
         muILaw law;
     };
 
-    pointState at(double z, double Ci) const;
+    pointState at(double z, double Ci, double pg) const;
 
-    //- Pressure at z for grain density rho (used by the local-density
-    //  pressure model only)
-    double pressure(double z, double rho) const;
+    //- Pressure at z for grain density rho (rho used by the local-density
+    //  pressure model only) and pg (phi g cos(theta), or g cos(theta))
+    double pressure(double z, double rho, double pg) const;
+
+    //- baseLocalFluidity at mu = tan(theta) and pg
+    double baseLocalFluidity(double mu, double pg) const;
+
+    //- solve at mu = tan(theta), pg and lambda
+    void solveWith
+    (
+        columnResult& r,
+        double mu,
+        double pg,
+        double lambda
+    ) const;
 
     //- Integral of the grain density rho over [a, b] (of phi rho with a
     //  solid fraction profile: exact for the piecewise-linear profiles)
@@ -207,20 +310,40 @@ public:
         return z;
     }
 
-    //- Assemble the NGF system (exposed for verification). G0 is the
-    //  imposed base value (zero or local base), unused for zeroGradient.
+    //- Assemble the NGF system on nodes() (exposed for verification). G0
+    //  is the imposed base value (zero or local base), unused for
+    //  zeroGradient.
+    void assemble(tridiagonalSystem& sys, double G0 = 0) const;
+
+private:
+
+    //- assemble with the per-C_i coefficient workspace k, kf, at
+    //  mu = tan(theta), pg and lambda
     void assemble
     (
-        const Eigen::VectorXd& z,
         tridiagonalSystem& sys,
-        double G0 = 0
+        double G0,
+        Eigen::VectorXd& k,
+        Eigen::VectorXd& kf,
+        double mu,
+        double pg,
+        double lambda
     ) const;
+
+public:
+
 
     //- The local fluidity G_loc at the base (z = 0), Eq. 8
     double baseLocalFluidity() const;
 
     //- Solve; result storage is reused when already of the right size
     void solve(columnResult& result) const;
+
+    //- Solve at another slope theta [rad] and lambda on the same tables
+    //  (the result equals that of a column constructed with them). lambda
+    //  must be > 0 if the column's is, and 0 if it is 0; out of range:
+    //  inputError naming "theta" or "lambda".
+    void solve(columnResult& result, double theta, double lambda) const;
 
     columnResult solve() const
     {

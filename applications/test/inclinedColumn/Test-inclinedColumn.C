@@ -5,7 +5,7 @@
   - local model, one species: against the exact Bagnold profile
   - NGF on a segregated creeping layer: order by refinement and the
     non-local creep below the yield of the rock-rich base
-  - the direct tridiagonal solve against Eigen's SparseLU
+  - the direct tridiagonal solves (Thomas, twisted) against Eigen's SparseLU
   - Richardson extrapolation of N and 2N (richardsonColumn): the exact
     h^2 error of the graded Bagnold profile removed to round-off, fourth
     order on a smooth NGF profile, no harm on the sharp C_i step
@@ -15,6 +15,7 @@
 #include "richardsonColumn.H"
 #include "fluidity.H"
 #include "inputError.H"
+#include "inputErrorKey.H"
 
 #include <Eigen/Sparse>
 #include <gtest/gtest.h>
@@ -238,6 +239,112 @@ TEST(ngf, approachesLocalModelAsLambdaVanishes)
 }
 
 
+TEST(tables, anotherSlopeAndLambdaOnTheSameTablesEqualANewColumn)
+{
+    // A column's tables serve every slope and lambda: the result equals,
+    // bit for bit, that of a column constructed at that slope and lambda
+    const creepCase c;
+    using base = columnSettings::baseFluidity;
+    for (const base b : {base::zero, base::local, base::zeroGradient})
+    {
+        for (const double lambda0 : {0.0, 0.4})
+        {
+            columnSettings s;
+            s.theta = 16*deg;
+            s.H = 0.1;
+            s.nCells = 97;
+            s.lambda = lambda0;
+            s.base = b;
+            s.grading = columnSettings::meshGrading::surface;
+            const inclinedColumn shared(c.mixture, c.C, s);
+            for (const double thetaDeg : {15.0, 18.0, 21.0, 30.0})
+            {
+                const double lambda = lambda0 > 0 ? 0.7 : 0;
+                columnSettings t = s;
+                t.theta = thetaDeg*deg;
+                t.lambda = lambda;
+                const columnResult fresh = inclinedColumn(c.mixture, c.C, t).solve();
+                columnResult r;
+                shared.solve(r, thetaDeg*deg, lambda);
+                ASSERT_EQ(int(r.status), int(fresh.status)) << thetaDeg;
+                EXPECT_EQ(r.message, fresh.message);
+                EXPECT_EQ(r.zNoSteadyState, fresh.zNoSteadyState);
+                for (const auto& v :
+                {
+                    std::make_pair(&r.u, &fresh.u), std::make_pair(&r.G, &fresh.G),
+                    std::make_pair(&r.I, &fresh.I), std::make_pair(&r.P, &fresh.P),
+                    std::make_pair(&r.gammaDot, &fresh.gammaDot)
+                })
+                {
+                    EXPECT_TRUE(*v.first == *v.second) << thetaDeg << " deg";
+                }
+            }
+            // The other model's lambda, or a slope out of range: refused
+            EXPECT_EQ
+            (
+                rockIceTest::keyOf([&]
+                {
+                    columnResult r;
+                    shared.solve(r, 16*deg, lambda0 > 0 ? 0 : 0.4);
+                }),
+                "lambda"
+            );
+            EXPECT_EQ
+            (
+                rockIceTest::keyOf([&]
+                {
+                    columnResult r;
+                    shared.solve(r, 95*deg, lambda0);
+                }),
+                "theta"
+            );
+        }
+    }
+}
+
+
+TEST(tridiagonal, twistedSolveMatchesSparseLUAtEverySize)
+{
+    // Diagonally dominant, unsymmetric, sizes around the middle-row cases
+    for (const int n : {1, 2, 3, 4, 5, 6, 7, 64, 1131})
+    {
+        tridiagonalSystem sys;
+        sys.lower.resize(n);
+        sys.diag.resize(n);
+        sys.upper.resize(n);
+        sys.rhs.resize(n);
+        for (int i = 0; i < n; ++i)
+        {
+            sys.lower(i) = i > 0 ? -1.0 - 0.3*std::sin(1.7*i) : 0;
+            sys.upper(i) = i + 1 < n ? -1.0 - 0.2*std::cos(0.9*i) : 0;
+            sys.diag(i) = 2.6 + 0.5*std::sin(0.31*i);
+            sys.rhs(i) = std::cos(0.13*i) + 0.1*i;
+        }
+        Eigen::SparseMatrix<double> A(n, n);
+        std::vector<Eigen::Triplet<double>> t;
+        for (int i = 0; i < n; ++i)
+        {
+            t.emplace_back(i, i, sys.diag(i));
+            if (i > 0) t.emplace_back(i, i - 1, sys.lower(i));
+            if (i + 1 < n) t.emplace_back(i, i + 1, sys.upper(i));
+        }
+        A.setFromTriplets(t.begin(), t.end());
+        Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+        const Eigen::VectorXd ref = lu.solve(sys.rhs);
+
+        Eigen::VectorXd x(n + 1);
+        x(0) = -7;   // a segment of a larger vector: its head untouched
+        solveTridiagonalTwisted(sys, x.tail(n));
+        EXPECT_EQ(x(0), -7);
+        EXPECT_LT
+        (
+            (x.tail(n) - ref).lpNorm<Eigen::Infinity>(),
+            1e-13*ref.lpNorm<Eigen::Infinity>()
+        ) << "n = " << n;
+    }
+}
+
+
 TEST(tridiagonal, directSolveMatchesSparseLU)
 {
     const creepCase c;
@@ -247,7 +354,7 @@ TEST(tridiagonal, directSolveMatchesSparseLU)
     s.nCells = 64;
     const inclinedColumn col(c.mixture, c.C, s);
     tridiagonalSystem sys;
-    col.assemble(col.nodes(), sys);
+    col.assemble(sys);
 
     const int n = s.nCells;
     Eigen::SparseMatrix<double> A(n, n);

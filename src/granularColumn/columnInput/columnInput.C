@@ -176,6 +176,34 @@ Foam::columnInput::columnInput(const argList& args, const word& dictName)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::scalar Foam::columnInput::lambda() const
+{
+    // The rheology's own coefficients, read as the OpenFOAM model reads them
+    if (props_.rheology() == granularRheologyModels::nonLocalFluidity::typeName)
+    {
+        return granularRheologyModels::nonLocalFluidity::readCoeffs
+        (
+            props_.coeffsDict(props_.rheology())
+        ).lambda;
+    }
+    else if (props_.rheology() == granularRheologyModels::localMuI::typeName)
+    {
+        return 0;
+    }
+    else
+    {
+        FatalIOErrorInFunction(props_.dict())
+            << "Unknown granular rheology " << props_.rheology()
+            << " (entry rheology of " << props_.dict().name() << ")" << nl
+            << "    valid for the column: "
+            << granularRheologyModels::localMuI::typeName << ' '
+            << granularRheologyModels::nonLocalFluidity::typeName << nl
+            << exit(FatalIOError);
+    }
+    return 0;
+}
+
+
 granularCore::columnSettings Foam::columnInput::settings
 (
     label nCellsDefault,
@@ -216,28 +244,7 @@ granularCore::columnSettings Foam::columnInput::settings
 
     s.H = dict.getCheck<scalar>("H", scalarMinMax::ge(VSMALL));
     s.phi = props_.phi();
-    // The rheology's own coefficients, read as the OpenFOAM model reads them
-    if (props_.rheology() == granularRheologyModels::nonLocalFluidity::typeName)
-    {
-        s.lambda = granularRheologyModels::nonLocalFluidity::readCoeffs
-        (
-            props_.coeffsDict(props_.rheology())
-        ).lambda;
-    }
-    else if (props_.rheology() == granularRheologyModels::localMuI::typeName)
-    {
-        s.lambda = 0;
-    }
-    else
-    {
-        FatalIOErrorInFunction(props_.dict())
-            << "Unknown granular rheology " << props_.rheology()
-            << " (entry rheology of " << props_.dict().name() << ")" << nl
-            << "    valid for the column: "
-            << granularRheologyModels::localMuI::typeName << ' '
-            << granularRheologyModels::nonLocalFluidity::typeName << nl
-            << exit(FatalIOError);
-    }
+    s.lambda = lambda();
     s.nCells = dict.getCheckOrDefault<label>
     (
         "nCells", nCellsDefault, labelMinMax(2, nCellsMax)

@@ -90,6 +90,11 @@ public:
     const dictionary& columnDict() const noexcept { return columnDict_; }
     const granularProperties& props() const noexcept { return props_; }
 
+    //- The NGF lambda of the selected rheology (nonLocalCoeffs, read as
+    //  the nonLocal model reads it; 0 for local); FatalIOError for a
+    //  rheology the column does not have
+    scalar lambda() const;
+
     //- The shared column entries (theta, H, g, nCells, mesh, pressure) and
     //  phi, lambda from granularProperties. nCells defaults to nCellsDefault
     //  and must lie in [2, nCellsMax]. slopeFromGravity: theta may be left
