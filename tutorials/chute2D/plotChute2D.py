@@ -29,7 +29,7 @@ import numpy as np
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from rockice.reference import inertial_number  # noqa: E402
+from rockice.reference import bagnold_velocity  # noqa: E402
 
 
 def foam_entry(path, key):
@@ -144,10 +144,8 @@ def main():
         grain = sub_dict(props, species)
         d = float(re.search(r"\bd\s+([-\d.eE+]+)", grain).group(1))
         phi = float(foam_entry(props, "phi"))
-        I = inertial_number(math.tan(theta), mu1, mu2, I0)
         def bagnold(zz):
-            return (2/3)*(I/d)*math.sqrt(phi*g*math.cos(theta))*(
-                H**1.5 - np.maximum(H - zz, 0)**1.5)
+            return bagnold_velocity(zz, H, theta, d, phi, g, mu1, mu2, I0)
         uExp = bagnold(z[layer])
         zFine = np.linspace(0, H, 401)
         expCurve = (zFine/H, bagnold(zFine)/sqrtGH)

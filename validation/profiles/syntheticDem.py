@@ -10,8 +10,8 @@ pipeline (applications/test/cases/validationProfilesTest.sh):
   NGF must reproduce it (T ~ 0) and its local model must be exactly zero in
   the creeping base.
 - syn_rock_t24, _t27, _t30: pure rock with a mu(I) law that is not Table 1's
-  (LAW_X); u from the exact Bagnold profile, mu = tan(theta), I = I(tan theta)
-  in every layer. The pipeline's own fit must recover LAW_X and then match.
+  (LAW_X); u from the exact Bagnold profile (rockice.reference), mu =
+  tan(theta), I = I(tan theta) in every layer. The pipeline's own fit must recover LAW_X and then match.
 - syn_rock_t19: pure rock at rest at 19 deg (tan 19 = 0.344 below mu1 of
   LAW_X and of Table 1): u = 0, no I, `static` True, as a DEM case below
   the flowing range. The pipeline must keep it out of the fit and every
@@ -29,7 +29,7 @@ import warnings
 
 import h5py
 import numpy as np
-from rockice.reference import ICE_ICE, ROCK_ROCK, Column, contact_probs, inertial_number
+from rockice.reference import ICE_ICE, ROCK_ROCK, Column, bagnold_velocity, contact_probs, inertial_number
 
 LAW_X = (0.40, 0.70, 0.35)          # synthetic rock law, not Table 1's
 DS, SLAB, Z_BED, H, NSLAB = 0.005, 0.01, 0.0085, 0.1, 13
@@ -109,8 +109,7 @@ def rock(outdir, theta):
     prof, inside = base_profiles(theta, np.zeros(NSLAB), DS, DS)
     mu = math.tan(math.radians(theta))
     I = inertial_number(mu, *LAW_X)
-    c = (2/3)*(I/DS)*math.sqrt(0.6*G*math.cos(math.radians(theta)))
-    bag = lambda x: c*(H**1.5 - np.clip(H - x, 0, None)**1.5)
+    bag = lambda x: bagnold_velocity(x, H, math.radians(theta), DS, 0.6, G, *LAW_X)
     prof["u"] = np.array([slab_mean(bag, lo, hi) if ins else np.nan
                           for lo, hi, ins in zip(prof["z_lo"], prof["z_hi"], inside)])
     prof["u"][0] = 0.0

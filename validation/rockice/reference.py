@@ -4,8 +4,9 @@ calling the C++ code they are compared with.
 Cui et al.: Table 1 (the mu(I) coefficients by contact friction), the mu(I)
 law (Eq. 1), the mixture friction as the contact-probability-weighted sum of
 the single-phase laws (Eq. 2), the contact probabilities (Eqs. 3-5), the NGF
-local fluidity and cooperativity length (Eqs. 8-9), and the steady NGF
-column solved as the paper does, with scipy's solve_bvp (Section 3.3, Eq. 7).
+local fluidity and cooperativity length (Eqs. 8-9), the steady local mu(I)
+layer (the Bagnold profile of Silbert et al. 2001, GDR MiDi 2004), and the
+steady NGF column solved as the paper does, with scipy's solve_bvp (Section 3.3, Eq. 7).
 Also the pointwise size-and-density segregation closure of granularCore
 (segregationClosure::length, src/granularCore/segregationVelocity.C; keep
 the two alike).
@@ -42,6 +43,17 @@ def inertial_number(mu, mu1, mu2, I0):
     """Eq. 1 solved for I: the inertial number at friction mu1 < mu < mu2,
     I = I0 (mu - mu1)/(mu2 - mu)."""
     return I0*(mu - mu1)/(mu2 - mu)
+
+
+def bagnold_velocity(z, H, theta, d, phi, g, mu1, mu2, I0):
+    """The steady local mu(I) layer of depth H on a slope theta [rad], the
+    Bagnold profile (Silbert et al. 2001; GDR MiDi 2004): I from
+    mu = tan(theta) (Eq. 1) and P = phi rho g cos(theta) (H - z) give
+    u(z) = (2/3)(I/d) sqrt(phi g cos(theta)) (H^1.5 - (H - z)^1.5),
+    constant above the surface z = H."""
+    I = inertial_number(math.tan(theta), mu1, mu2, I0)
+    depth = np.maximum(H - np.asarray(z, dtype=float), 0)
+    return (2/3)*(I/d)*math.sqrt(phi*g*math.cos(theta))*(H**1.5 - depth**1.5)
 
 
 def contact_probs(Ci, d_r, d_i):
