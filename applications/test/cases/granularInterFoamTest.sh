@@ -65,8 +65,9 @@ fi
 if "$py" - <<'PY'
 import math, sys, numpy as np
 from rockice import foam as ff
+from rockice.reference import ROCK_ROCK, muI
 H, dz = 0.1, 0.0025
-mu1, mu2, I0, d, rhoS, rho1 = 0.38, 0.74, 0.412, 0.005, 2500.0, 1500.0
+d, rhoS, rho1 = 0.005, 2500.0, 1500.0
 pMin, gdMin, nuMax = 1.0, 1e-6, 1e3
 U = ff.internal_field("0.0002/U")[:, 0]
 p = ff.internal_field("0.0002/p")
@@ -78,7 +79,7 @@ def nuModel(g):
     P = np.maximum(np.maximum(p[j], 0), pMin)
     g = np.maximum(g, gdMin)
     I = g*d*np.sqrt(rhoS/P)
-    mu = mu1 + (mu2 - mu1)*I/(I + I0)
+    mu = muI(I, *ROCK_ROCK)
     return np.minimum(mu*P/(g*rho1), nuMax)
 err = np.max(np.abs(nu[j] - nuModel(gd))/nuModel(gd))
 alt = np.max(np.abs(nu[j] - nuModel(gd/math.sqrt(2)))/nuModel(gd/math.sqrt(2)))

@@ -45,15 +45,13 @@ setEntry "$c/system/ngfColumnDict" mesh surfaceGraded
 rm -rf "$c/postProcessing"
 if ngfColumn -case "$c" >/dev/null 2>&1 && "$py" - "$c/postProcessing/ngfColumn/profile.csv" <<'PY'
 import csv, math, sys
+from rockice.reference import ROCK_ROCK, bagnold_velocity
 rows = [r for r in open(sys.argv[1]) if not r.startswith("#")]
 t = list(csv.DictReader(rows))
-mu1, mu2, I0, d, H, phi, g = 0.38, 0.74, 0.412, 0.005, 0.1, 0.6, 9.81
-th = math.radians(25)
-I = I0*(math.tan(th) - mu1)/(mu2 - math.tan(th))
+d, H, phi, g = 0.005, 0.1, 0.6, 9.81
 worst = 0
 for r in t[1:]:
-    z = float(r["z"])
-    ue = (2/3)*(I/d)*math.sqrt(phi*g*math.cos(th))*(H**1.5 - max(H - z, 0)**1.5)
+    ue = float(bagnold_velocity(float(r["z"]), H, math.radians(25), d, phi, g, *ROCK_ROCK))
     worst = max(worst, abs(float(r["u"]) - ue)/ue)
 print("max relative error", worst)
 sys.exit(0 if worst < 1e-3 else 1)

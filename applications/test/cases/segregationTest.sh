@@ -25,7 +25,6 @@
 #------------------------------------------------------------------------------
 . "$(dirname "$0")/testFunctions.sh"
 PY="${ROCKICE_PYTHON:-/usr/bin/python3}"
-CASES="$(cd "$(dirname "$0")" && pwd)"
 
 # --- segregatingColumn -----------------------------------------------------
 c="$(copyCase "$ROCKICE_PROJECT/tutorials/segregatingColumn/wellMixedR1")"
@@ -245,9 +244,8 @@ runSegregatingChute2D() {  # coeffs
 # ice volume conserved, C_i in [0, 1], ice rises (the final against the
 # first time folder)
 checkChute2DConservation() {  # case
-    "$PY" - "$1" "$CASES" <<'PYEOF'
+    "$PY" - "$1" <<'PYEOF'
 import sys, os, numpy as np
-sys.path.insert(0, sys.argv[2])
 from rockice.foam import internal_field
 case = sys.argv[1]
 times = sorted((d for d in os.listdir(case) if d.replace(".", "").isdigit()), key=float)
@@ -304,9 +302,8 @@ then
     )
     if [ $? -eq 0 ] && grep -q "up field n" "$n/log.rockIceFoam"
     then
-        "$PY" - "$f" "$n" "$CASES" <<'PYEOF' && pass "directionField n = (0 0 1) gives the C_i of the default direction" || fail "directionField (0 0 1) differs from the default"
+        "$PY" - "$f" "$n" <<'PYEOF' && pass "directionField n = (0 0 1) gives the C_i of the default direction" || fail "directionField (0 0 1) differs from the default"
 import sys, os, numpy as np
-sys.path.insert(0, sys.argv[3])
 from rockice.foam import internal_field
 a, b = sys.argv[1], sys.argv[2]
 last = max((d for d in os.listdir(a) if d.replace(".", "").isdigit()), key=float)

@@ -38,10 +38,10 @@ if out="$($py - "$c" <<'PYEOF'
 import math, os, re, sys
 import numpy as np
 from osgeo import gdal
+from rockice.study import import_script
 gdal.UseExceptions()
+T = import_script("applications/utilities/terrain/terrain.py")
 c = sys.argv[1]
-sys.path.insert(0, os.path.join(os.environ["ROCKICE_PROJECT"], "applications", "utilities", "terrain"))
-import terrain as T
 r = T.Raster(os.path.join(c, "constant", "terrain.asc"))
 _, _, p = T.read_points(c)
 # lowest point of each column on the ground

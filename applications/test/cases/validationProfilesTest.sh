@@ -232,10 +232,10 @@ else
 fi
 
 # ---- a chute2D run is usable (bounded) only when alpha stayed at 1 AND it is steady at its end
-if "$py" - "$v/accuracyCost" >"$tmp/bounded.log" 2>&1 <<'PY'
-import sys
-sys.path.insert(0, sys.argv[1])
-from accuracyCost import bounded, STEADY_TOL
+if "$py" - >"$tmp/bounded.log" 2>&1 <<'PY'
+from rockice.study import import_script
+accuracyCost = import_script("validation/accuracyCost/accuracyCost.py")
+bounded, STEADY_TOL = accuracyCost.bounded, accuracyCost.STEADY_TOL
 ok = dict(alpha_min=1.0, alpha_max=1.0, steady_change=0.01)
 assert bounded(ok)
 assert not bounded(dict(ok, alpha_min=0.963)), "alpha below the bounds"
