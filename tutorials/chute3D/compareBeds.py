@@ -25,9 +25,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from plotFront import bed_distance, entry, granular_balance  # noqa: E402
 from rockice.foam import internal_field  # noqa: E402
-from frontIce import front_fraction  # noqa: E402
+from rockice.front import bed_distance, chute_length, entry, front_fraction, granular_balance  # noqa: E402
 
 MESHES = (("bodyFitted", "body-fitted bed (cell lines along the bed, 0.5 m fillet)"),
           ("stairStepped", "stair-stepped bed (2 cm cubes aligned with gravity)"))
@@ -56,7 +55,7 @@ def summary(case):
     geo = os.path.join(case, "system", "chuteGeometry")
     th = math.radians(entry(geo, "theta"))
     xTop, zTop = entry(geo, "xTop"), entry(geo, "zTop")
-    L1 = -xTop/math.cos(th)
+    L1 = chute_length(geo)
     f = csv(os.path.join(case, "front.csv"))
     fi = csv(os.path.join(case, "frontIce.csv"))
     t, s, x = f["t"], f["sFront"], f["xFront"]

@@ -5,7 +5,8 @@
 
 The front is the leading fraction (default 10 %) of the granular volume
 (alpha V) along the bed: cells sorted by their bed distance s (as in
-plotFront.py: s = (x - xTop)/cos(theta) on the chute, L1 + x on the run-out),
+plotFront.py: s = (x - xTop)/cos(theta) on the chute, L1 + x on the run-out;
+rockice.front),
 from the largest s down until the cumulative alpha V reaches that fraction
 of the total (the last cell counted in part). Its ice fraction is
 sum(alpha V C_i)/sum(alpha V) over those cells; the mean ice fraction the
@@ -34,51 +35,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from plotFront import bed_distance, entry, time_folders  # noqa: E402
 from rockice.foam import internal_field  # noqa: E402
-
-ALPHA_MIN = 1e-3
-
-
-def front_fraction(s, alphaV, Ci, front):
-    """(C_front, C_mean, s at the rear of the front) of one time"""
-    keep = alphaV > 0
-    s, w, c = s[keep], alphaV[keep], Ci[keep]
-    total = w.sum()
-    if total <= 0:
-        return float("nan"), float("nan"), float("nan")
-    order = np.argsort(-s, kind="stable")
-    w, c, s = w[order], c[order], s[order]
-    cum = np.cumsum(w)
-    target = front*total
-    k = int(np.searchsorted(cum, target))       # the cell where the front ends
-    wk = w[:k + 1].copy()
-    wk[k] -= cum[k] - target                    # counted in part
-    C_front = float(np.sum(wk*c[:k + 1])/target)
-    C_mean = float(np.sum(w*c)/total)
-    return C_front, C_mean, float(s[k])
-
-
-def history(case, front):
-    x, s = bed_distance(case)
-    V = internal_field(os.path.join(case, "0", "V"))
-    if V.ndim == 0:
-        V = np.full(len(x), float(V))
-    rows = []
-    for t, d in time_folders(case):
-        fa, fc = os.path.join(d, "alpha.granular"), os.path.join(d, "Ci")
-        if not (os.path.isfile(fa) and os.path.isfile(fc)):
-            continue
-        a = internal_field(fa)
-        c = internal_field(fc)
-        a = np.full(len(x), float(a)) if a.ndim == 0 else a
-        c = np.full(len(x), float(c)) if c.ndim == 0 else c
-        aV = np.where(a >= ALPHA_MIN, a, 0.0)*V
-        Cf, Cm, sf = front_fraction(s, aV, np.clip(c, 0, 1), front)
-        rows.append((t, Cf, Cm, Cf/Cm if Cm > 0 else float("nan"), sf, aV.sum()))
-    rows.sort()
-    return np.array(rows)
-
+from rockice.front import entry, ice_history  # noqa: E402
 
 def write_normal(case, name, kinked=False):
     geo = os.path.join(case, "system", "chuteGeometry")
@@ -125,7 +83,7 @@ def main():
         return
     if not 0 < args.front <= 1:
         sys.exit("frontIce.py: --front must be in (0, 1]")
-    h = history(args.case, args.front)
+    h = ice_history(args.case, args.front)
     if len(h) == 0:
         sys.exit(f"frontIce.py: no time folder with alpha.granular and Ci in {args.case}")
     out = os.path.join(args.case, "frontIce.csv")

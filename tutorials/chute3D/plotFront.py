@@ -10,88 +10,16 @@ along the bed, s, of a cell with alpha > 0.5: on the chute
 s = (x - xTop)/cos(theta), on the run-out s = L1 + x with L1 the chute
 length. Writes CASE/front.csv (t, s_front, x_front, granular volume) and
 the PNG; --compare adds other front.csv files to the plot (serial against
-parallel).
+parallel). The measures are rockice.front's.
 """
 import argparse
-import math
 import os
-import re
 
 import numpy as np
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from rockice.foam import internal_field  # noqa: E402
-
-
-def entry(path, key):
-    text = re.sub(r"//.*", "", open(path).read())
-    return float(re.search(r"(?<![\w.])" + key + r"\s+([-\d.eE+]+)\s*;", text).group(1))
-
-
-def bed_distance(case):
-    """(x, s) of every cell: s the distance along the bed, (x - xTop)/cos(theta)
-    on the chute, L1 + x on the run-out"""
-    geo = os.path.join(case, "system", "chuteGeometry")
-    th = math.radians(entry(geo, "theta"))
-    xTop = entry(geo, "xTop")
-    L1 = -xTop/math.cos(th)
-    x = internal_field(os.path.join(case, "0", "C"))[:, 0]
-    return x, np.where(x < 0, (x - xTop)/math.cos(th), L1 + x)
-
-
-def time_folders(case):
-    """(t, folder) of the case's time folders, in time order"""
-    out = []
-    for d in os.listdir(case):
-        try:
-            out.append((float(d), os.path.join(case, d)))
-        except ValueError:
-            continue
-    return sorted(out)
-
-
-def front_history(case):
-    x, s = bed_distance(case)
-    rows = []
-    for t, d in time_folders(case):
-        f = os.path.join(d, "alpha.granular")
-        if not os.path.isfile(f):
-            continue
-        a = internal_field(f)
-        if a.ndim == 0:
-            a = np.full(len(x), float(a))
-        m = a > 0.5
-        i = np.argmax(np.where(m, s, -np.inf))
-        rows.append((t, s[i], x[i], a.sum()))
-    rows.sort()
-    return np.array(rows)
-
-
-def read_dat(path):
-    rows = []
-    for line in open(path):
-        if line.startswith("#"):
-            continue
-        parts = line.split()
-        rows.append((float(parts[0]), float(parts[1])))
-    return np.array(rows)
-
-
-def granular_balance(case):
-    """(relative balance error, outflow fraction): the granular volume at the
-    last step against the first step's less the outflow through the
-    atmosphere in between (both function objects write every step)"""
-    pp = os.path.join(case, "postProcessing")
-    try:
-        V = read_dat(os.path.join(pp, "granularVolume", "0", "volFieldValue.dat"))
-        F = read_dat(os.path.join(pp, "granularOutflow", "0", "surfaceFieldValue.dat"))
-    except OSError:
-        return None
-    n = min(len(V), len(F))
-    V, F = V[:n], F[:n]
-    out = np.sum(F[1:, 1]*np.diff(F[:, 0]))
-    return (V[-1, 1] - V[0, 1] + out)/V[0, 1], out/V[0, 1]
+from rockice.front import chute_length, front_history, granular_balance  # noqa: E402
 
 
 def main():
@@ -116,8 +44,7 @@ def main():
         path, _, label = spec.partition(":")
         c = np.genfromtxt(path, delimiter=",", names=True)
         ax.plot(c["t"], c["sFront"], "s--", ms=3, mfc="none", label=label or path)
-    geo = os.path.join(args.case, "system", "chuteGeometry")
-    L1 = -entry(geo, "xTop")/math.cos(math.radians(entry(geo, "theta")))
+    L1 = chute_length(os.path.join(args.case, "system", "chuteGeometry"))
     ax.axhline(L1, color="k", lw=0.8, ls=":")
     ax.text(h[0, 0], L1, " foot of the chute", va="bottom", fontsize=8)
     ax.set_xlabel("t [s]")
