@@ -566,8 +566,9 @@ def cases(full):
         add(f"{label}, maxDeltaT {dtMax}, step 0.3/0.95 16 deg", theta=16,
             ci=("step", 0.3, 0.95), maxCo=co, maxDeltaT=dtMax, endTime=end,
             inCI=co in (1.0, 5.0))
-    add("maxCo 1 near mu2bar (rock local, steady start)", theta=deg(math.atan(0.38 + 0.8*0.36)),
-        mixture="oneSpecies", ci=("uniform", 0.0), start="steady", endTime=2,
+    mu1, mu2, _ = reference.ROCK_ROCK
+    add("maxCo 1 near mu2bar (rock local, steady start)",
+        theta=deg(math.atan(mu1 + 0.8*(mu2 - mu1))), mixture="oneSpecies", ci=("uniform", 0.0), start="steady", endTime=2,
         maxCo=1.0, maxDeltaT=0.2, **{"lambda": 0})
 
     # lambda from 0 to 2
