@@ -568,8 +568,9 @@ def cases(full):
             inCI=co in (1.0, 5.0))
     mu1, mu2, _ = reference.ROCK_ROCK
     add("maxCo 1 near mu2bar (rock local, steady start)",
-        theta=deg(math.atan(mu1 + 0.8*(mu2 - mu1))), mixture="oneSpecies", ci=("uniform", 0.0), start="steady", endTime=2,
-        maxCo=1.0, maxDeltaT=0.2, **{"lambda": 0})
+        theta=deg(math.atan(mu1 + 0.8*(mu2 - mu1))), mixture="oneSpecies",
+        ci=("uniform", 0.0), start="steady", endTime=2, maxCo=1.0, maxDeltaT=0.2,
+        **{"lambda": 0})
 
     # lambda from 0 to 2
     # (lambda 0.1: the cooperative length lambda d = 0.5 mm needs dz = d/10;
