@@ -35,7 +35,7 @@ fi
 
 # 1-2. Mesh and maps
 if out="$($py - "$c" <<'PYEOF'
-import math, os, re, sys
+import os, re, sys
 import numpy as np
 from osgeo import gdal
 from rockice.study import import_script
