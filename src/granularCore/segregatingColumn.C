@@ -1,5 +1,6 @@
 #include "segregatingColumn.H"
 #include "inputError.H"
+#include "vanLeerLimiter.H"
 
 #include <algorithm>
 #include <cmath>
@@ -47,6 +48,7 @@ segregatingColumn::segregatingColumn
     settings_(settings)
 {
     column_.grading = columnSettings::meshGrading::uniform;
+    closure_.frictionRatio = segregationClosure::contactFrictionRatio(mixture_);
     column_.validate();
     closure_.validate();
     settings_.validate();
@@ -176,11 +178,17 @@ segregationResult segregatingColumn::run(const Eigen::VectorXd& C0) const
         double qMax = 0;
         q.setZero();
         D.setZero();
+        const bool haveP = r.column.P.size() == N + 1;
         for (int k = 1; k < N; ++k)
         {
             const double Cf = 0.5*(C(k-1) + C(k));
-            q(k) = gd(k)*closure_.length(rock, ice, Cf);
-            D(k) = closure_.diffusivity(rock, ice, Cf, gd(k));
+            const double m = closure_.rate
+            (
+                gd(k), haveP ? r.column.P(k) : 0,
+                mixture_.density(Cf), mixture_.diameter(Cf)
+            );
+            q(k) = m*closure_.length(rock, ice, Cf);
+            D(k) = closure_.diffusivity(rock, ice, Cf, m);
             qMax = std::max(qMax, std::abs(q(k)));
         }
 
@@ -209,14 +217,7 @@ segregationResult segregatingColumn::run(const Eigen::VectorXd& C0) const
                     {
                         return C(j);
                     }
-                    const double dBack = C(j) - C(back);
-                    const double dFwd = C(j + dir) - C(j);
-                    if (dBack*dFwd <= 0)
-                    {
-                        return C(j);
-                    }
-                    const double r = dFwd/dBack;
-                    return C(j) + 0.5*(2*r/(1 + r))*dBack;
+                    return vanLeerFace(C(j), C(j) - C(back), C(j + dir) - C(j));
                 };
                 a = face(k-1, +1);
                 b = face(k, -1);

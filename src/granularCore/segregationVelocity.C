@@ -38,6 +38,18 @@ void segregationClosure::validate(const std::string& prefix) const
         );
     }
     requireInRange(prefix + ".frictionFactor", frictionFactor, 0, 1);
+    nonNegative("beta", beta);
+    nonNegative("nRho", nRho);
+    requirePositive(prefix + ".frictionRatio", frictionRatio);
+}
+
+
+double segregationClosure::contactFrictionRatio(const mixtureRheology& m)
+{
+    const bool iceLight = m.ice().rho <= m.rock().rho;
+    const double own = iceLight ? m.iceIce().mu1 : m.rockRock().mu1;
+    const double cross = m.rockIce().mu1;
+    return cross > 0 && own > 0 ? own/cross : 1;
 }
 
 
@@ -55,8 +67,15 @@ double segregationClosure::length
     // (1 + kappaRho (C_light - C_heavy)), C_light = C_i when ice is lighter
     const double lnRho = std::log(rock.rho/ice.rho);    // > 0: ice light
     const double Clight = lnRho >= 0 ? Ci : Cr;
-    const double Srho =
-        CD*dbar*lnRho*(1 + kappaRho*(Clight - (1 - Clight)));
+    double Srho = CD*dbar*lnRho*(1 + kappaRho*(Clight - (1 - Clight)));
+    if
+    (
+        densityFriction == densityFrictionModel::contactRatio
+     && frictionRatio != 1
+    )
+    {
+        Srho *= std::pow(frictionRatio, nRho);
+    }
 
     // Size: the larger species rises; sigma = sign of ln(d_i/d_r)
     const double lnR = std::log(ice.d/rock.d);     // > 0: ice large

@@ -64,7 +64,43 @@ Description
     Diffusivity, shear-induced (Bridgwater 1980; Utter and Behringer 2004),
     A from Fan et al. (2014):
 
-        D = A gammaDot dbar^2,   A = 0.042
+        D = A m dbar^2,   A = 0.042
+
+    Mobility m, the rate that drives both the flux and the diffusion
+    (F_i = m C_i C_r S, D = A m dbar^2), keyword mobility:
+
+      - shearRate (default, the published closures): m = gammaDot.
+      - fluctuation: m = gammaDot + beta sqrt(gammaDot/t_i), t_i = dbar/
+        sqrt(P/rho) the inertial time, i.e. m = gammaDot (1 + beta I^-1/2).
+        Shear-induced diffusion in dense flows does not scale with gammaDot
+        at small inertial number I but with the geometric mean of the shear
+        and inertial rates, D ~ d^2 sqrt(gammaDot/t_i), carried by vortices
+        of size d I^-1/2 (Kharel and Rognon 2017, Phys. Rev. Lett. 119,
+        178001). The same rearrangements carry the segregation, so m takes
+        the place of gammaDot in both fluxes (the Peclet number F/D of the
+        published closure is kept); it falls off only as sqrt(gammaDot) in a
+        creeping base. beta = 0 is the published closure. The NGF fluidity
+        itself (the segregation fluxes of Liu, Singh and Henann 2023, J.
+        Fluid Mech. 976, A2, and Singh, Liu and Henann 2024, J. Fluid Mech.,
+        are built on the fluidity g) is no alternative here: with gammaDot =
+        mu g (Henann and Kamrin 2013) and mu = tan theta through an inclined
+        layer, g is gammaDot up to a constant.
+
+    Rock-ice contact friction in the density term, keyword densityFriction:
+
+      - none (default): S_rho as above.
+      - contactRatio: S_rho multiplied by (mu1_ll/mu1_lh)^nRho, mu1_ll the
+        static friction coefficient of the light species' own contact law
+        and mu1_lh that of the light-heavy law (frictionRatio, set by the
+        caller from the mixture's contact laws). After the buoyancy-drag
+        model of density segregation (Tripathi and Khakhar 2013, J. Fluid
+        Mech. 717, 643: drag F_d = c pi eta d v, eta = mu P/gammaDot): the
+        light grain's drag through the heavy matrix grows with the friction
+        of the light-heavy contacts; the published density coefficient was
+        fitted for mixtures whose contacts all share one law (ratio 1).
+        Duan et al. (2020, Phys. Rev. E 101, 052904) likewise put the
+        particle friction into the interspecies drag. nRho >= 0; nRho = 0
+        or a ratio of 1 is the published closure.
 
     The closures are pointwise and cheap; inputs are validated once by
     validate() (inputError naming the dictionary key, "segregation.CS",
@@ -76,6 +112,9 @@ Description
 #define granularCore_segregationVelocity_H
 
 #include "mixtureRheology.H"
+
+#include <cmath>
+#include <string>
 
 namespace granularCore
 {
@@ -89,14 +128,43 @@ struct segregationClosure
     double kappaRho = 0;    //!< concentration dependence of the density term
     double frictionFactor = 1;  //!< f_mu: size term scaling by contact friction
 
+    enum class mobilityModel { shearRate, fluctuation };
+    enum class densityFrictionModel { none, contactRatio };
+
+    mobilityModel mobility = mobilityModel::shearRate;
+    double beta = 0;            //!< fluctuation mobility coefficient
+    densityFrictionModel densityFriction = densityFrictionModel::none;
+    double nRho = 1;            //!< exponent of the contact friction ratio
+
+    //- mu1 of the light species' own law over mu1 of the light-heavy law
+    //  (not a dictionary entry: set by the caller, see contactFrictionRatio)
+    double frictionRatio = 1;
+
+    //- mu1_ll/mu1_lh of a mixture (l the lighter species; 1 if the rock-ice
+    //  law has mu1 = 0)
+    static double contactFrictionRatio(const mixtureRheology& mixture);
+
+    //- Mobility m [1/s] at shear rate gammaDot, pressure P [Pa], grain
+    //  density rho and diameter d of the mixture (P <= 0: m = gammaDot)
+    double rate(double gammaDot, double P, double rho, double d) const
+    {
+        if (mobility == mobilityModel::shearRate || !(P > 0) || !(gammaDot > 0))
+        {
+            return gammaDot;
+        }
+        return gammaDot + beta*std::sqrt(gammaDot*std::sqrt(P/rho)/d);
+    }
+
     //- Throw inputError "<prefix>.CS" etc. unless CS, CD, A >= 0,
-    //  |kappa| < 1, |kappaRho| < 1 and 0 <= frictionFactor <= 1
+    //  |kappa| < 1, |kappaRho| < 1, 0 <= frictionFactor <= 1, beta >= 0,
+    //  nRho >= 0 and frictionRatio > 0
     void validate(const std::string& prefix = "segregation") const;
 
-    //- Segregation length S(C_i) [m] of ice: F_i = gammaDot C_i C_r S
+    //- Segregation length S(C_i) [m] of ice: F_i = m C_i C_r S
     double length(const species& rock, const species& ice, double Ci) const;
 
-    //- Upward segregation flux of ice F_i [m/s] (a volume-fraction flux)
+    //- Upward segregation flux of ice F_i [m/s] (a volume-fraction flux);
+    //  gammaDot: the mobility m (rate())
     double iceFlux
     (
         const species& rock, const species& ice, double Ci, double gammaDot
@@ -114,7 +182,7 @@ struct segregationClosure
         return gammaDot*(1 - Ci)*length(rock, ice, Ci);
     }
 
-    //- D = A gammaDot dbar^2 [m^2/s]
+    //- D = A m dbar^2 [m^2/s], gammaDot: the mobility m (rate())
     double diffusivity
     (
         const species& rock, const species& ice, double Ci, double gammaDot

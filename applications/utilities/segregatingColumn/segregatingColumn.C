@@ -40,8 +40,10 @@ Description
         shear           column; // column | uniform (then gammaDot [1/s])
         scheme          upwind; // segregation flux: upwind | vanLeer (TVD)
     }
-    // closure { CS 0.26; CD 0.081; A 0.042; kappa 0; kappaRho 0; frictionFactor 1; }
-    //                          // overrides of sizeDensityCoeffs
+    // closure { CS 0.26; CD 0.081; A 0.042; kappa 0; kappaRho 0; frictionFactor 1;
+    //           mobility shearRate; beta 0; densityFriction none; nRho 1; }
+    //                          // overrides of sizeDensityCoeffs (both read
+    //                          // by readSegregationClosure)
     \endverbatim
 
 Usage
@@ -56,6 +58,7 @@ Usage
 #include "columnInput.H"
 #include "segregatingColumn.H"
 #include "inputError.H"
+#include "segregationClosureDict.H"
 
 #include <cmath>
 #include <cstdio>
@@ -67,17 +70,6 @@ using namespace Foam;
 
 namespace
 {
-
-void readClosure(const dictionary& d, granularCore::segregationClosure& c)
-{
-    c.CS = d.getOrDefault<scalar>("CS", c.CS);
-    c.CD = d.getOrDefault<scalar>("CD", c.CD);
-    c.A = d.getOrDefault<scalar>("A", c.A);
-    c.kappa = d.getOrDefault<scalar>("kappa", c.kappa);
-    c.kappaRho = d.getOrDefault<scalar>("kappaRho", c.kappaRho);
-    c.frictionFactor = d.getOrDefault<scalar>("frictionFactor", c.frictionFactor);
-}
-
 
 //- Write text to path through a temporary file renamed into place
 void writeAtomically(const std::string& path, const std::string& text)
@@ -155,14 +147,20 @@ int main(int argc, char *argv[])
     }
     const scalar C0 = dict.getCheck<scalar>("initial", scalarMinMax(0, 1));
 
+    // The closure as rockIceFoam's sizeDensity reads it (its own entries
+    // allowed and unused here), then the overrides of closure { }
     granularCore::segregationClosure closure;
     if (propsDict.found("sizeDensityCoeffs"))
     {
-        readClosure(propsDict.subDict("sizeDensityCoeffs"), closure);
+        closure = readSegregationClosure
+        (
+            propsDict.subDict("sizeDensityCoeffs"), closure,
+            {"U", "p", "scheme", "direction", "directionField"}
+        );
     }
     if (dict.found("closure"))
     {
-        readClosure(dict.subDict("closure"), closure);
+        closure = readSegregationClosure(dict.subDict("closure"), closure);
     }
 
     const dictionary& sd = dict.subDict("segregation");
@@ -239,10 +237,7 @@ int main(int argc, char *argv[])
     if (!quiet)
     {
         props.writeSummary(Info);
-        Info<< "Closure: CS " << closure.CS << ", CD " << closure.CD << ", A "
-            << closure.A << ", kappa " << closure.kappa << ", kappaRho "
-            << closure.kappaRho << ", frictionFactor "
-            << closure.frictionFactor << nl
+        Info<< "Closure: " << segregationClosureSummary(closure).c_str() << nl
             << "Column: theta " << cs.theta*180/M_PI << " deg, H " << cs.H
             << " m, " << cs.nCells << " cells, C_i(0) = " << C0 << nl;
     }
@@ -276,6 +271,15 @@ int main(int argc, char *argv[])
          << "# CS " << closure.CS << " CD " << closure.CD << " A " << closure.A
          << " kappa " << closure.kappa << " kappaRho " << closure.kappaRho
          << " frictionFactor " << closure.frictionFactor
+         << " mobility "
+         << (closure.mobility
+             == granularCore::segregationClosure::mobilityModel::fluctuation
+             ? "fluctuation" : "shearRate")
+         << " beta " << closure.beta << " densityFriction "
+         << (closure.densityFriction
+             == granularCore::segregationClosure::densityFrictionModel::contactRatio
+             ? "contactRatio" : "none")
+         << " nRho " << closure.nRho
          << "\n# t_seg_s " << tSeg << " t_seg_scaled " << tSeg/tScale
          << " dCOM_over_fin " << s.back().dComOverFin
          << " status " << r.message << "\n";

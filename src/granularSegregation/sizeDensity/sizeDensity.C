@@ -1,5 +1,7 @@
 #include "sizeDensity.H"
 #include "inputError.H"
+#include "segregationClosureDict.H"
+#include "vanLeerLimiter.H"
 #include "addToRunTimeSelectionTable.H"
 #include "fvcGrad.H"
 #include "fvcSnGrad.H"
@@ -49,26 +51,12 @@ Foam::dictionary granularDict(const Foam::fvMesh& mesh)
 
 void Foam::segregationModels::sizeDensity::readCoeffs(const dictionary& coeffs)
 {
-    closure_ = granularCore::segregationClosure();
-    closure_.CS = coeffs.getOrDefault<scalar>("CS", closure_.CS);
-    closure_.CD = coeffs.getOrDefault<scalar>("CD", closure_.CD);
-    closure_.A = coeffs.getOrDefault<scalar>("A", closure_.A);
-    closure_.kappa = coeffs.getOrDefault<scalar>("kappa", closure_.kappa);
-    closure_.kappaRho =
-        coeffs.getOrDefault<scalar>("kappaRho", closure_.kappaRho);
-    closure_.frictionFactor =
-        coeffs.getOrDefault<scalar>("frictionFactor", closure_.frictionFactor);
-    try
-    {
-        closure_.validate("");
-    }
-    catch (const granularCore::inputError& e)
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "Bad segregation coefficient " << e.key().substr(1).c_str()
-            << " in " << coeffs.name() << ": " << e.what() << nl
-            << exit(FatalIOError);
-    }
+    closure_ = readSegregationClosure
+    (
+        coeffs,
+        granularCore::segregationClosure(),
+        {"U", "p", "scheme", "direction", "directionField"}
+    );
     UName_ = coeffs.getOrDefault<word>("U", "U");
     const word scheme(coeffs.getOrDefault<word>("scheme", "upwind"));
     if (scheme != "upwind" && scheme != "vanLeer")
@@ -166,6 +154,25 @@ void Foam::segregationModels::sizeDensity::readCoeffs(const dictionary& coeffs)
     rock_.rho = sp.subDict("rock").get<scalar>("rho");
     ice_.d = sp.subDict("ice").get<scalar>("d");
     ice_.rho = sp.subDict("ice").get<scalar>("rho");
+    if
+    (
+        closure_.densityFriction
+     == granularCore::segregationClosure::densityFrictionModel::contactRatio
+    )
+    {
+        // mu1 of the light species' own law over that of the rock-ice law
+        const dictionary& laws = props.subDict("muI");
+        const word own(ice_.rho <= rock_.rho ? "iceIce" : "rockRock");
+        const scalar mu1Own = laws.subDict(own).get<scalar>("mu1");
+        const scalar mu1Cross = laws.subDict("rockIce").get<scalar>("mu1");
+        closure_.frictionRatio =
+            mu1Own > 0 && mu1Cross > 0 ? mu1Own/mu1Cross : 1;
+    }
+    pName_ = coeffs.getOrDefault<word>
+    (
+        "p", props.subOrEmptyDict("fields").getOrDefault<word>("p", "p")
+    );
+
     try
     {
         rock_.validate("species.rock");
@@ -189,6 +196,7 @@ Foam::segregationModels::sizeDensity::sizeDensity
 :
     segregationModel(coeffs, alpha, Ci),
     UName_("U"),
+    pName_("p"),
     vanLeer_(false),
     up_(0, 0, 1),
     phiQ_
@@ -211,10 +219,8 @@ Foam::segregationModels::sizeDensity::sizeDensity
     )
 {
     readCoeffs(coeffs);
-    Info<< "Segregation sizeDensity: CS " << closure_.CS << ", CD "
-        << closure_.CD << ", A " << closure_.A << ", kappa " << closure_.kappa
-        << ", kappaRho " << closure_.kappaRho
-        << ", frictionFactor " << closure_.frictionFactor << ", scheme "
+    Info<< "Segregation sizeDensity: "
+        << segregationClosureSummary(closure_).c_str() << ", scheme "
         << (vanLeer_ ? "vanLeer" : "upwind") << ", up ";
     if (upField_.valid())
     {
@@ -231,7 +237,37 @@ void Foam::segregationModels::sizeDensity::correct()
 {
     const fvMesh& mesh = alpha_.mesh();
     const volVectorField& U = mesh.lookupObject<volVectorField>(UName_);
-    const volScalarField gammaDot(sqrt(2.0)*mag(symm(fvc::grad(U))));
+    // The mobility of the closure per cell (the shear rate, or with
+    // mobility fluctuation the rate of granularCore::segregationClosure::
+    // rate from the cell's pressure); face values: the mean of two cells
+    volScalarField gammaDot(sqrt(2.0)*mag(symm(fvc::grad(U))));
+    if
+    (
+        closure_.mobility
+     == granularCore::segregationClosure::mobilityModel::fluctuation
+    )
+    {
+        const volScalarField& p = mesh.lookupObject<volScalarField>(pName_);
+        if (p.dimensions() != dimPressure)
+        {
+            FatalErrorInFunction
+                << "mobility fluctuation needs the pressure " << pName_
+                << " in Pa, its dimensions are " << p.dimensions() << nl
+                << exit(FatalError);
+        }
+        scalarField& m = gammaDot.primitiveFieldRef();
+        forAll(m, i)
+        {
+            const scalar C = min(max(Ci_[i], scalar(0)), scalar(1));
+            m[i] = closure_.rate
+            (
+                m[i], p[i],
+                C*ice_.rho + (1 - C)*rock_.rho,
+                C*ice_.d + (1 - C)*rock_.d
+            );
+        }
+        gammaDot.correctBoundaryConditions();
+    }
 
     const labelUList& own = mesh.owner();
     const labelUList& nei = mesh.neighbour();
@@ -347,15 +383,12 @@ namespace
 
 //- Limited linear reconstruction of C at a face from the cell P whose
 //  neighbour across the face is N (d = x_N - x_P, gradP the cell gradient
-//  at P): MUSCL with the van Leer limiter (van Leer 1979, J. Comput. Phys.
-//  32, 101), C_P + phi(r) dBack/2, phi(r) = 2r/(1 + r) for r > 0 and 0
-//  otherwise, r = dFwd/dBack, dFwd = C_N - C_P and the backward difference
-//  dBack = 2 d.gradP - dFwd (the upwind-cell difference C_P - C_U on a
-//  uniform line with Gauss linear gradients, as in OpenFOAM's NVD/TVD
-//  limitedSchemes). The value lies between C_P and C_N. Next to a wall
-//  with a zero-gradient C (Gauss gradient from the cell's own value at the
-//  wall face) dBack vanishes on a uniform line: first order there, as in
-//  granularCore::segregatingColumn.
+//  at P): granularCore::vanLeerFace with dFwd = C_N - C_P and the backward
+//  difference dBack = 2 d.gradP - dFwd (the upwind-cell difference C_P -
+//  C_U on a uniform line with Gauss linear gradients, as in OpenFOAM's
+//  NVD/TVD limitedSchemes). Next to a wall with a zero-gradient C (Gauss
+//  gradient from the cell's own value at the wall face) dBack vanishes on
+//  a uniform line: first order there, as in granularCore::segregatingColumn.
 inline Foam::scalar vanLeerFace
 (
     const Foam::scalar CP,
@@ -365,13 +398,7 @@ inline Foam::scalar vanLeerFace
 )
 {
     const Foam::scalar dFwd = CN - CP;
-    const Foam::scalar dBack = 2*(d & gradP) - dFwd;
-    if (dBack*dFwd <= 0)
-    {
-        return CP;
-    }
-    const Foam::scalar r = dFwd/dBack;
-    return CP + r/(1 + r)*dBack;
+    return granularCore::vanLeerFace(CP, 2*(d & gradP) - dFwd, dFwd);
 }
 
 } // End anonymous namespace

@@ -10,8 +10,18 @@ Description
     (see segregationVelocity.H for every closure, its source and the status
     of its coefficients):
 
-        F_seg = alpha gammaDot C_i (1 - C_i) S(C_i) e_up - alpha D grad(C_i),
-        D = A gammaDot dbar^2,
+        F_seg = alpha m C_i (1 - C_i) S(C_i) e_up - alpha D grad(C_i),
+        D = A m dbar^2,
+
+    m the closure's mobility: gammaDot (mobility shearRate, the default) or
+    gammaDot + beta sqrt(gammaDot sqrt(P/rho)/dbar) (mobility fluctuation,
+    with the pressure field p [Pa]: the entry p, default granularProperties
+    fields.p), evaluated per cell, the face value the mean of the two
+    cells'. densityFriction contactRatio takes the ratio of the mu1 of the
+    light species' own law to the mu1 of the rockIce law from muI of
+    constant/granularProperties. Every closure entry is read by
+    readSegregationClosure (segregationClosureDict.H), which rejects an
+    unknown entry of sizeDensityCoeffs naming the nearest valid key.
 
     e_up the unit vector against gravity: the registry's g, which in
     rockIceFoam's periodic inclined layers is the slope-normal part (the
@@ -59,6 +69,8 @@ Usage
         kappaRho 0;       // concentration dependence of the density term
         scheme  upwind;   // or vanLeer: the explicit flux() (see above)
         frictionFactor 1; // size term scaling by contact friction
+        mobility shearRate;     // or fluctuation (then beta; pressure p)
+        densityFriction none;   // or contactRatio (then nRho; muI laws)
         // direction (0 0 1);  // default: -g/|g|
         // directionField n;   // or a cell field 0/n (e.g. the bed normal)
         // U       U;
@@ -91,6 +103,9 @@ class sizeDensity
     granularCore::segregationClosure closure_;
     granularCore::species rock_, ice_;
     word UName_;
+
+    //- Pressure field [Pa] of mobility fluctuation
+    word pName_;
 
     //- scheme vanLeer (else upwind) for the explicit flux()
     bool vanLeer_;
