@@ -11,8 +11,11 @@ Description
 
         dC/dt + d/dz(F_seg) = d/dz(D dC/dz),   F_seg = 0 = D dC/dz at z = 0, H
 
-    with the closures of segregationClosure (F_seg = gammaDot C (1 - C) S,
-    D = A gammaDot dbar^2). The shear rate is quasi-steady: the steady
+    with the closures of segregationClosure (F_seg = m C (1 - C) S,
+    D = A m dbar^2, m the closure's mobility at each face: gammaDot, or with
+    mobility fluctuation gammaDot (1 + beta I^-1/2) from the column's
+    pressure; the closure's frictionRatio is set from the mixture's contact
+    laws). The shear rate is quasi-steady: the steady
     column of inclinedColumn (local mu(I) or NGF, contact-probability
     mixture) is re-solved on the current C_i(z) every shearInterval steps,
     so the velocity profile sharpens as the mixture segregates. A
@@ -24,7 +27,7 @@ Description
     gammaDot is read at the faces without interpolation. The column sees
     C_i as the piecewise-linear interpolant of the cell values.
     Segregation flux at an interior face between cells a (below) and b
-    (above), with q = gammaDot S(C_face), C_face the mean of the two:
+    (above), with q = m S(C_face), C_face the mean of the two:
 
         F = max(q, 0) C_a (1 - C_b) + min(q, 0) C_b (1 - C_a)
 

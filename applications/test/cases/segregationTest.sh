@@ -74,6 +74,39 @@ then
 else
     fail "kappa 1.5: error message or output"; tail -5 "$b/log"
 fi
+setEntry "$b/system/segregatingColumnDict" closure "{ mobility fluidity; }"
+if ! segregatingColumn -case "$b" > "$b/log" 2>&1 && grep -q "mobility" "$b/log" \
+    && grep -q "fluidity" "$b/log" && grep -q "segregatingColumnDict" "$b/log" \
+    && [ ! -e "$b/postProcessing" ]
+then
+    pass "mobility fluidity rejected, naming the key, the value and the file"
+else
+    fail "mobility fluidity: error message or output"; tail -5 "$b/log"
+fi
+setEntry "$b/system/segregatingColumnDict" closure "{ mobility fluctuation; beta -1; }"
+if ! segregatingColumn -case "$b" > "$b/log" 2>&1 && grep -q "coefficient beta" "$b/log" \
+    && grep -q "segregatingColumnDict" "$b/log" && [ ! -e "$b/postProcessing" ]
+then
+    pass "beta -1 rejected, naming the key and the file"
+else
+    fail "beta -1: error message or output"; tail -5 "$b/log"
+fi
+setEntry "$b/system/segregatingColumnDict" closure "{ densityFriction contact; }"
+if ! segregatingColumn -case "$b" > "$b/log" 2>&1 && grep -q "densityFriction" "$b/log" \
+    && grep -q "contactRatio" "$b/log" && [ ! -e "$b/postProcessing" ]
+then
+    pass "densityFriction contact rejected, naming the key and the valid words"
+else
+    fail "densityFriction contact: error message or output"; tail -5 "$b/log"
+fi
+setEntry "$b/system/segregatingColumnDict" closure "{ kapa 0.1; }"
+if ! segregatingColumn -case "$b" > "$b/log" 2>&1 && grep -q "Unknown entry kapa" "$b/log" \
+    && grep -q "nearest valid key: kappa" "$b/log" && [ ! -e "$b/postProcessing" ]
+then
+    pass "unknown closure entry kapa rejected, naming the nearest key kappa"
+else
+    fail "unknown closure entry: error message or output"; tail -5 "$b/log"
+fi
 setEntry "$b/system/segregatingColumnDict" closure "{ }"
 setEntry "$b/system/segregatingColumnDict" segregation/scheme "linear"
 if ! segregatingColumn -case "$b" > "$b/log" 2>&1 && grep -q "scheme linear" "$b/log" \

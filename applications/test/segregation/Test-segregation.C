@@ -293,6 +293,68 @@ TEST(segregationClosure, badInputNamesTheKey)
 }
 
 
+TEST(segregationClosure, fluctuationMobilityIsTheFormulaAtAPoint)
+{
+    // m = gammaDot + beta sqrt(gammaDot sqrt(P/rho)/d)
+    segregationClosure c;
+    const double gd = 4, P = 1000, rho = 1900, d = 0.006;
+    EXPECT_EQ(c.rate(gd, P, rho, d), gd);       // shearRate: the shear rate
+    c.mobility = segregationClosure::mobilityModel::fluctuation;
+    EXPECT_EQ(c.rate(gd, P, rho, d), gd);       // beta 0: the shear rate
+    c.beta = 0.7;
+    const double m = gd + 0.7*std::sqrt(gd*std::sqrt(P/rho)/d);
+    EXPECT_NEAR(c.rate(gd, P, rho, d), m, 1e-14*m);
+    // = gammaDot (1 + beta I^-1/2), I = gammaDot d/sqrt(P/rho)
+    const double I = gd*d/std::sqrt(P/rho);
+    EXPECT_NEAR(c.rate(gd, P, rho, d), gd*(1 + 0.7/std::sqrt(I)), 1e-13*m);
+    EXPECT_EQ(c.rate(0, P, rho, d), 0.0);       // no shear, no mobility
+    EXPECT_EQ(c.rate(gd, 0, rho, d), gd);       // no pressure: the shear rate
+    // the flux and the diffusivity take the mobility in place of gammaDot
+    const species r = rockOf(2), i = iceOf(2);
+    EXPECT_NEAR(c.iceFlux(r, i, 0.3, m), m*0.3*0.7*c.length(r, i, 0.3), 1e-18);
+    EXPECT_GT(m/gd, 2.0);   // a creeping layer (small I) gains most
+}
+
+
+TEST(segregationClosure, contactRatioScalesTheDensityTermByFrictionRatio)
+{
+    // R = 1: the density term alone; contactRatio multiplies it by
+    // frictionRatio^nRho
+    segregationClosure c;
+    const species r = rockOf(1), i = iceOf(1);
+    const double S0 = c.length(r, i, 0.4);
+    c.frictionRatio = 0.5;
+    EXPECT_EQ(c.length(r, i, 0.4), S0);     // densityFriction none
+    c.densityFriction = segregationClosure::densityFrictionModel::contactRatio;
+    c.nRho = 2;
+    EXPECT_NEAR(c.length(r, i, 0.4), 0.25*S0, 1e-15*S0);
+    c.nRho = 0;
+    EXPECT_NEAR(c.length(r, i, 0.4), S0, 1e-15*S0);
+
+    // The ratio of a mixture: mu1 of ice-ice over mu1 of rock-ice
+    const muILaw rough{0.245, 0.60, 0.3};
+    const mixtureRheology m(r, i, rockLaw, iceLaw, rough);
+    EXPECT_NEAR(segregationClosure::contactFrictionRatio(m), 0.144/0.245, 1e-15);
+    EXPECT_EQ(segregationClosure::contactFrictionRatio(makeMixture(1)), 1.0);
+}
+
+
+TEST(segregationClosure, newKeywordsBadInputNamesTheKey)
+{
+    auto bad = [](auto modify)
+    {
+        segregationClosure c;
+        modify(c);
+        return keyOf([&] { c.validate(); });
+    };
+    EXPECT_EQ(bad([](segregationClosure& c) { c.beta = -0.1; }), "segregation.beta");
+    EXPECT_EQ(bad([](segregationClosure& c) { c.beta = NAN; }), "segregation.beta");
+    EXPECT_EQ(bad([](segregationClosure& c) { c.nRho = -1; }), "segregation.nRho");
+    EXPECT_EQ(bad([](segregationClosure& c) { c.frictionRatio = 0; }),
+        "segregation.frictionRatio");
+}
+
+
 // ---------------------------------------------------------------------------
 // Segregating column
 // ---------------------------------------------------------------------------
@@ -519,6 +581,38 @@ TEST(segregatingColumn, wellMixedStartSegregatesAndSharpensVelocity)
     (
         "R = 1: dCOM/dCOM_fin %.3f at t = %g s; u(H/2)/u(H) %.3f (mixed %.3f)\n",
         r.series.back().dComOverFin, r.series.back().t, ratioSeg, ratioMixed
+    );
+}
+
+
+TEST(segregatingColumn, fluctuationMobilitySegregatesACreepingLayerFaster)
+{
+    // R = 0.5 (large light ice), 18 deg, NGF: the base turns rock-rich and
+    // hardly shears.
+    // beta 0 is the shear-rate closure to the bit; beta > 0 segregates more
+    // in the same time
+    const mixtureRheology m = makeMixture(0.5);
+    segregationSettings s;
+    s.endTime = 20;
+    s.maxDeltaT = 0.05;
+    s.writeInterval = 1;
+    columnSettings cs = columnOf(18, 0.1, 40);
+    cs.lambda = 0.4;
+    segregationClosure c;
+    const segregationResult r0 = segregatingColumn(m, cs, c, s).run(0.5);
+    c.mobility = segregationClosure::mobilityModel::fluctuation;
+    const segregationResult r1 = segregatingColumn(m, cs, c, s).run(0.5);
+    c.beta = 0.5;
+    const segregationResult r2 = segregatingColumn(m, cs, c, s).run(0.5);
+    ASSERT_EQ(r0.status, columnStatus::flowing) << r0.message;
+    ASSERT_EQ(r2.status, columnStatus::flowing) << r2.message;
+    EXPECT_EQ((r1.Ci - r0.Ci).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_GT(r2.series.back().dComOverFin, r0.series.back().dComOverFin + 0.05);
+    EXPECT_NEAR(r2.Ci.mean(), 0.5, 1e-12);      // still conservative
+    std::printf
+    (
+        "R = 0.5, 18 deg, 20 s: dCOM/dCOM_fin %.3f (shearRate), %.3f (fluctuation, beta 0.5)\n",
+        r0.series.back().dComOverFin, r2.series.back().dComOverFin
     );
 }
 
