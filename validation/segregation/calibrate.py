@@ -25,6 +25,13 @@ not landed in validation/dem/data yet):
      each case in turn (from the joint optimum), the left-out case then a
      prediction; its measures are reported beside the joint fit's.
 
+  4. Closure variants (--variants, VARIANTS below): the joint fit and the
+     leave-one-out fits of each variant of the closure's keywords
+     (mobility, densityFriction) with its own parameters; the variant with
+     the lowest mean leave-one-out cost becomes "joint" (the study's
+     closure). An earlier joint fit over fewer cases (--stagesFrom) is kept
+     as "joint5": the prediction made before the later cases entered a fit.
+
 CS (size) and A (diffusion) stay at the published values (Schlick et al.
 2015 / Fan et al. 2014). In stages 1 and 2 every other DEM mixture is a
 prediction; in the joint fit every case is a calibration case, and the
@@ -41,6 +48,8 @@ stage, the residuals per case for the published and calibrated closures)
 and plots/calibration_*.png beside this script (or into --out DIR).
 
     calibrate.py [--out DIR] [--data DIR] [--nCells N] [--grid NF NK]
+                 [--jointGrid NCD NF NKR] [--jointFev JOINT LOO]
+                 [--stagesFrom JSON] [--noJoint] [--variants V ...]
 """
 import argparse
 import json
@@ -94,7 +103,7 @@ class Evaluator:
         self.cache = {}
 
     def model(self, closure):
-        key = tuple(sorted((k, round(v, 12)) for k, v in closure.items()))
+        key = tuple(sorted((k, v if isinstance(v, str) else round(v, 12)) for k, v in closure.items()))
         if key not in self.cache:
             self.runs += 1
             # without "prof": no ngfColumn run on the DEM's C_i (not needed here)
@@ -355,6 +364,118 @@ def plot_stage2(s2, ev, closure, path):
              path, f"stage 2: frictionFactor, kappa on {ev.case['name']}")
 
 
+# Closure variants (segregationVelocity.H: mobility, densityFriction), each
+# fitted jointly over every DEM mixture with leave-one-out: the fixed
+# keywords, then per parameter (name, transform, bounds, initial simplex
+# step). "log": fitted in log, step and bounds in the parameter's units.
+VARIANTS = {
+    "shearRate": {
+        "fixed": {"mobility": "shearRate", "densityFriction": "none"},
+        "params": [("CD", "log", CD_BOUNDS, 0.4), ("frictionFactor", "lin", (0.0, 1.0), 0.15),
+                   ("kappaRho", "lin", (-KAPPA_MAX, KAPPA_MAX), 0.3)]},
+    "fluctuation": {
+        "fixed": {"mobility": "fluctuation", "densityFriction": "contactRatio"},
+        "params": [("CD", "log", CD_BOUNDS, 0.4), ("frictionFactor", "lin", (0.0, 1.0), 0.15),
+                   ("kappaRho", "lin", (-KAPPA_MAX, KAPPA_MAX), 0.3),
+                   ("beta", "log", (1e-3, 10.0), 0.7), ("nRho", "lin", (0.0, 4.0), 1.0)]},
+}
+VARIANT_START = {"beta": 0.3, "nRho": 1.0}
+# Leave-one-out fits start from the joint optimum with a smaller simplex
+# (the joint optimum is near the optimum without one case)
+LOO_SIMPLEX_SCALE = 0.25
+
+
+def variant_closure(base, spec, x):
+    cl = dict(base, kappa=0.0, **spec["fixed"])
+    for (name, tr, _, _), v in zip(spec["params"], x):
+        cl[name] = math.exp(v) if tr == "log" else float(v)
+    return cl
+
+
+def variant_x(spec, closure):
+    return [math.log(closure[n]) if tr == "log" else closure[n] for n, tr, _, _ in spec["params"]]
+
+
+def variant_fit(evs, base, spec, x0, maxfev, scale=1.0):
+    """Nelder-Mead on the mean cost over the evaluators' cases of the
+    variant's parameters from x0 (initial simplex steps times scale),
+    bounds by a penalty; returns (closure, mean cost, per-case (cost, e_t,
+    e_c), evaluations)"""
+    nfev = [0]
+
+    def J(x):
+        cl = variant_closure(base, spec, x)
+        for name, _, (lo, hi), _ in spec["params"]:
+            if not (lo <= cl[name] <= hi):
+                return 10.0
+        nfev[0] += 1
+        return float(np.mean([ev.cost(cl)[0] for ev in evs]))
+
+    simplex = [list(x0)]
+    for k, (name, tr, (lo, hi), step) in enumerate(spec["params"]):
+        x = list(x0)
+        up = x[k] + scale*step
+        lim = math.log(hi) if tr == "log" else hi
+        x[k] = up if up <= lim else x[k] - scale*step
+        simplex.append(x)
+    res = optimize.minimize(J, x0=x0, method="Nelder-Mead",
+                            options={"xatol": 5e-3, "fatol": 1e-4, "maxfev": maxfev,
+                                     "initial_simplex": simplex})
+    best = res.x if res.fun <= J(x0) else np.asarray(x0)
+    cl = variant_closure(base, spec, best)
+    per = {ev.case["name"]: ev.cost(cl) for ev in evs}
+    return cl, float(np.mean([v[0] for v in per.values()])), per, nfev[0]
+
+
+def variant_joint(name, cases, tmp, base, start, nCells, fev, evs=None):
+    """Joint fit of a closure variant over all cases from the closure start
+    (Nelder-Mead, fev[0] evaluations), and leave-one-out: the fit repeated
+    without each case from the joint optimum (fev[1] evaluations), which
+    then predicts the left-out case. The same record as joint()."""
+    spec = VARIANTS[name]
+    evs = evs or [Evaluator(c, tmp, nCells) for c in cases]
+    t0 = time.time()
+    runs0 = sum(ev.runs for ev in evs)
+    x0 = variant_x(spec, dict(VARIANT_START, **start))
+    cl, J, per, nfev = variant_fit(evs, base, spec, x0, fev[0])
+    params = [p[0] for p in spec["params"]]
+    out = {"variant": name, "fixed": spec["fixed"], "parameters": params, "kappa": 0.0,
+           "cases": [c["name"] for c in cases], "start": variant_closure(base, spec, x0),
+           "closure": cl, "cost": J,
+           "per_case": {n: {"cost": v[0], "cost_dCOM_t": v[1], "cost_Ci_final": v[2]}
+                        for n, v in per.items()},
+           "S_ice_at_C0.2_R2_over_dS": None, "loo": []}
+    r2 = [c for c in cases if c["R"] == 2]
+    if r2:
+        out["S_ice_at_C0.2_R2_over_dS"] = sinks_at_02(r2[0], cl)
+    print(f"variant {name} joint ({len(cases)} cases): " + ", ".join(f"{p} {cl[p]:.4g}" for p in params)
+          + f"; mean cost {J:.4f}; {sum(ev.runs for ev in evs) - runs0} runs, {time.time() - t0:.0f} s",
+          flush=True)
+    for k, left in enumerate(cases):
+        rest = [ev for j, ev in enumerate(evs) if j != k]
+        clk, Jk, _, _ = variant_fit(rest, base, spec, variant_x(spec, cl), fev[1], LOO_SIMPLEX_SCALE)
+        m = evs[k].model(clk)
+        r = seg.compare(left, seg.run_model(left, tmp, clk, nCells))
+        shutil.rmtree(os.path.join(tmp, left["name"]), ignore_errors=True)
+        e_t, e_c = cost_terms(left, m)
+        row = {"left_out": left["name"], "closure": clk, "cost_fit": Jk,
+               "cost_left_out": e_t + e_c, "cost_dCOM_t": e_t, "cost_Ci_final": e_c,
+               "dCOM": r.get("model_dCOM"), "t_seg": r.get("model_t_seg"),
+               "RMSLE": r.get("RMSLE"), "T": r.get("T"), "dem_dCOM": r["dem_dCOM"],
+               "dem_t_seg": r["dem_t_seg"]}
+        out["loo"].append(row)
+        print(f"  {name}: leave out {left['name']}: " + ", ".join(f"{p} {clk[p]:.4g}" for p in params)
+              + f"; its dCOM/dCOM_fin {row['dCOM']:.3f} (DEM {row['dem_dCOM']:.3f}), cost "
+              f"{row['cost_left_out']:.3f} (in the joint fit {per[left['name']][0]:.3f}); "
+              f"{time.time() - t0:.0f} s", flush=True)
+    out["runs"] = sum(ev.runs for ev in evs) - runs0
+    out["maxfev"] = {"joint": fev[0], "loo": fev[1]}
+    out["loo_simplex_scale"] = LOO_SIMPLEX_SCALE
+    out["wall_s"] = time.time() - t0
+    out["loo_mean_cost"] = float(np.mean([r["cost_left_out"] for r in out["loo"]]))
+    return out
+
+
 def residuals(data, tmp, closures, nCells, roles):
     """Cost terms and headline measures of every DEM mixture for each closure"""
     import glob
@@ -390,12 +511,19 @@ def main():
                     help="take stages 1 and 2 from an earlier calibration.json instead of re-running them")
     ap.add_argument("--jointFev", type=int, nargs=2, default=[120, 50], metavar=("JOINT", "LOO"),
                     help="Nelder-Mead evaluations of the joint fit and of each leave-one-out fit")
+    ap.add_argument("--variants", nargs="+", choices=sorted(VARIANTS), metavar="VARIANT",
+                    help="fit these closure variants jointly over every DEM mixture with leave-one-out "
+                    "(budget: --jointFev) in place of the joint fit; the one with the lowest mean "
+                    "leave-one-out cost becomes 'joint'. With --stagesFrom, that file's joint fit "
+                    "is kept as 'joint5' when it was made over fewer cases (the prediction made before the "
+                    f"later cases entered a fit). Variants: {', '.join(sorted(VARIANTS))}")
     args = ap.parse_args()
 
     t0 = time.time()
     closure = dict(seg.CLOSURE_DEFAULTS)
     result = {"published": dict(closure), "nCells": args.nCells,
               "options": {"grid": args.grid, "jointGrid": args.jointGrid, "jointFev": args.jointFev,
+                          "variants": args.variants,
                           "stagesFrom": "an earlier calibration.json" if args.stagesFrom else None},
               "cost": "rms_t(dCOM/dCOM_fin model - DEM) + rms_slabs(final C_i model - DEM)",
               "fixed": {"CS": closure["CS"], "A": closure["A"]}}
@@ -453,7 +581,24 @@ def main():
         import glob
         allCases = [seg.read_dem(p) for p in sorted(glob.glob(os.path.join(args.data, "mix_*.h5")))]
         allCases = [c for c in allCases if 0 < c["Ci"] < 1]
-        if len(allCases) >= 3 and not args.noJoint:
+        if prev is not None and ("joint5" in prev or ("joint" in prev
+                                                      and len(prev["joint"]["cases"]) < len(allCases))):
+            result["joint5"] = dict(prev.get("joint5", prev.get("joint")),
+                                    recorded="the joint fit made before the later DEM cases entered any fit")
+        if args.variants and len(allCases) >= 3:
+            evs = [Evaluator(c, tmp, args.nCells) for c in allCases]
+            start = result["joint5"]["closure"] if "joint5" in result else dict(seg.CLOSURE_DEFAULTS)
+            result["variants"] = {}
+            for name in args.variants:
+                result["variants"][name] = variant_joint(name, allCases, tmp, dict(seg.CLOSURE_DEFAULTS),
+                                                         start, args.nCells, args.jointFev, evs)
+            best = min(result["variants"], key=lambda n: result["variants"][n]["loo_mean_cost"])
+            result["default_variant"] = best
+            result["joint"] = result["variants"][best]
+            print("mean leave-one-out cost: " + ", ".join(
+                f"{n} {v['loo_mean_cost']:.4f}" for n, v in result["variants"].items())
+                + f"; default {best}", flush=True)
+        elif len(allCases) >= 3 and not args.noJoint:
             result["joint"] = joint(allCases, tmp, dict(seg.CLOSURE_DEFAULTS), args.nCells,
                                     args.jointGrid, args.jointFev)
         closures = {"published": result["published"], "calibrated": closure}

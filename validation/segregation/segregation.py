@@ -21,8 +21,9 @@ Writes README.md, results.json and plots/ (or into --out DIR).
     segregation.py [--out DIR] [--data DIR] [--cases GLOB] [--nCells N]
                    [--set KEY=VALUE ...] [--ci]
 
---set overrides a closure coefficient (CS, CD, A, kappa, frictionFactor) for
-a sensitivity run; --ci runs the reduced check of ctest (a synthetic 'DEM'
+--set overrides a closure coefficient (CS, CD, A, kappa, kappaRho,
+frictionFactor, beta, nRho) or keyword (mobility, densityFriction) for a
+sensitivity run; --ci runs the reduced check of ctest (a synthetic 'DEM'
 built from segregatingColumn itself: the pipeline must reproduce it exactly,
 and non-mixture cases must be skipped).
 """
@@ -132,6 +133,13 @@ def dem_final(case):
     return float(np.nanmean(ts["dCOM_over_fin"][sel])), t0
 
 
+def closure_entries(closure):
+    """sizeDensityCoeffs entries of a closure dict (numbers and the words
+    of mobility and densityFriction)"""
+    return " ".join(f"{k} {v};" if isinstance(v, str) else f"{k} {v:.10g};"
+                    for k, v in closure.items())
+
+
 def write_case(case, tmp, closure, nCells, writeInterval):
     d = os.path.join(tmp, case["name"])
     os.makedirs(os.path.join(d, "constant"), exist_ok=True)
@@ -140,7 +148,7 @@ def write_case(case, tmp, closure, nCells, writeInterval):
     dr = dS*max(R, 1.0)
     di = dr/R
     rr, ii, ri = law(case["mu_rr"]), law(case["mu_ii"]), law(case["mu_ri"])
-    coeffs = " ".join(f"{k} {v:.10g};" for k, v in closure.items())
+    coeffs = closure_entries(closure)
     head = "FoamFile { version 2.0; format ascii; class dictionary; object %s; }\n"
     with open(os.path.join(d, "constant", "granularProperties"), "w") as f:
         f.write(head % "granularProperties")
@@ -405,24 +413,35 @@ def joint_calibration_lines(calibration):
                  + (" --stagesFrom <earlier calibration.json>" if o.get("stagesFrom") else "")
                  + (f" --jointGrid {' '.join(map(str, o['jointGrid']))}" if o.get("jointGrid") else "")
                  + (f" --jointFev {' '.join(map(str, o['jointFev']))}" if o.get("jointFev") else "")
-                 + "`" + (" (stages 1 and 2 taken over from the earlier run: same DEM cases, same closure with "
-                          "kappaRho 0)" if o.get("stagesFrom") else "") + ".")
-    L += [f"- Joint fit ({', '.join(j['parameters'])}; kappa = 0) over the {len(j['cases'])} DEM mixtures "
-         f"({', '.join(j['cases'])}), mean cost: CD = {c['CD']:.4g}, frictionFactor = "
-         f"{c['frictionFactor']:.4g}, kappaRho = {c['kappaRho']:.4g}; mean cost {j['cost']:.4f} (coarse "
-         f"grid best {j['grid']['best']['cost']:.4f}); {j['runs']} segregatingColumn runs"
-         + (f"; closure S_ice(C_i 0.2)/d_S for R = 2: {j['S_ice_at_C0.2_R2_over_dS']:.4f} "
-            f"({'sinks' if j['S_ice_at_C0.2_R2_over_dS'] < 0 else 'rises'}; not a constraint here, the "
-            "C_i 0.2 DEM case is in the fit)" if j.get("S_ice_at_C0.2_R2_over_dS") is not None else "")
-         + ".",
-         "", "Leave-one-out (the joint fit without the case, from the joint optimum; the case is then a "
-         "prediction):", "",
-         "| left out | CD | frictionFactor | kappaRho | cost of the fit | cost of the left-out case "
-         "(in the joint fit) | its dCOM/dCOM_fin: prediction / DEM |",
-         "|---|---|---|---|---|---|---|"]
+                 + (f" --variants {' '.join(o['variants'])}" if o.get("variants") else "")
+                 + "`" + (" (stages 1 and 2 taken over from the earlier run: their DEM cases and closure "
+                          "unchanged)" if o.get("stagesFrom") else "")
+                 + (f"; the joint fit below is variant {calibration['default_variant']} (lowest mean "
+                    "leave-one-out cost, see Closure variants)" if calibration.get("default_variant") else "")
+                 + ".")
+    if o.get("variants") and "grid" not in j:
+        L = [x.replace("--jointGrid " + " ".join(map(str, o["jointGrid"])) + " ", "") for x in L]
+    P = j["parameters"]
+    fixed = j.get("fixed", {})
+    L += [f"- Joint fit ({', '.join(P)}; kappa = 0"
+          + "".join(f"; {k} {v}" for k, v in fixed.items())
+          + f") over the {len(j['cases'])} DEM mixtures ({', '.join(j['cases'])}), mean cost: "
+          + ", ".join(f"{p} = {c[p]:.4g}" for p in P) + f"; mean cost {j['cost']:.4f}"
+          + (f" (coarse grid best {j['grid']['best']['cost']:.4f})" if "grid" in j else
+             " (Nelder-Mead from " + ", ".join(f"{p} {j['start'][p]:.4g}" for p in P) + ")" if "start" in j else "")
+          + f"; {j['runs']} segregatingColumn runs"
+          + (f"; closure S_ice(C_i 0.2)/d_S for R = 2: {j['S_ice_at_C0.2_R2_over_dS']:.4f} "
+             f"({'sinks' if j['S_ice_at_C0.2_R2_over_dS'] < 0 else 'rises'}; not a constraint here, the "
+             "C_i 0.2 DEM case is in the fit)" if j.get("S_ice_at_C0.2_R2_over_dS") is not None else "")
+          + ".",
+          "", "Leave-one-out (the joint fit without the case, from the joint optimum; the case is then a "
+          "prediction):", "",
+          "| left out | " + " | ".join(P) + " | cost of the fit | cost of the left-out case "
+          "(in the joint fit) | its dCOM/dCOM_fin: prediction / DEM |",
+          "|---|" + "---|"*len(P) + "---|---|---|"]
     for r in j["loo"]:
         cl = r["closure"]
-        L.append(f"| {r['left_out']} | {cl['CD']:.4g} | {cl['frictionFactor']:.3f} | {cl['kappaRho']:.3f} | "
+        L.append(f"| {r['left_out']} | " + " | ".join(f"{cl[p]:.4g}" for p in P) + " | "
                  f"{r['cost_fit']:.4f} | {r['cost_left_out']:.3f} ({j['per_case'][r['left_out']]['cost']:.3f}) | "
                  f"{f3(r['dCOM'])} / {f3(r['dem_dCOM'])} |")
     return L
@@ -469,6 +488,124 @@ def joint_results_lines(rows):
     return L
 
 
+# Out-of-sample targets per case: |Delta COM/Delta COM_fin error|, t_seg
+# relative error, Theil's T of u from the predicted C_i(z)
+TARGET_DCOM, TARGET_TSEG, TARGET_T = 0.15, 0.30, 0.15
+
+
+def targets(r, m):
+    """(dCOM error, t_seg relative error, T, met flags) of the measures m
+    (model_dCOM, model_t_seg, T) against the DEM of row r"""
+    nan = float("nan")
+    e = m.get("model_dCOM", nan) - r["dem_dCOM"]
+    ts = m.get("model_t_seg", nan)/r["dem_t_seg"] - 1 if r["dem_t_seg"] else nan
+    T = m.get("T", nan)
+    return e, ts, T, (abs(e) <= TARGET_DCOM, abs(ts) <= TARGET_TSEG, T <= TARGET_T)
+
+
+def gap_reason(r, m):
+    """Why the targets of measures m are missed for row r, from the numbers"""
+    e, ts, T, met = targets(r, m)
+    why = []
+    if not met[0]:
+        why.append(("over" if e > 0 else "under") + f"-segregates by {abs(e):.2f}")
+    if not met[1]:
+        why.append(f"t_seg {'late' if ts > 0 else 'early'} by {abs(ts)*100:.0f} %")
+    if not met[2]:
+        Tn = r.get("T_ngfDemCi", float("nan"))
+        why.append(f"T {T:.2f}" + (f" (NGF on the DEM's own C_i: T {Tn:.2f}, the column's error)"
+                                    if Tn > TARGET_T else f" (NGF on the DEM's own C_i: T {Tn:.2f}: "
+                                    "the predicted C_i(z))"))
+    return "; ".join(why)
+
+
+def variant_lines(rows, calibration):
+    """Closure variants fitted by calibrate --variants: per case the joint
+    fit, the leave-one-out prediction (out of sample) and, for the cases
+    that entered no fit before, the earlier fit's prediction, against the
+    targets"""
+    V = calibration.get("variants", {})
+    if not V:
+        return []
+    j5 = calibration.get("joint5")
+    new = set(c for c in V[next(iter(V))]["cases"]) - set(j5["cases"]) if j5 else set()
+    L = ["## Closure variants and out-of-sample targets\n",
+         f"Targets per case: |dCOM/dCOM_fin model - DEM| <= {TARGET_DCOM:g}, t_seg within "
+         f"{TARGET_TSEG*100:.0f} %, Theil's T of u(z) from the predicted C_i(z) <= {TARGET_T:g}. Variants "
+         "(`validation/segregation/calibrate --variants`, src/granularCore/segregationVelocity.H): "
+         "shearRate = the published form (mobility gammaDot); fluctuation = mobility gammaDot (1 + beta "
+         "I^-1/2) (Kharel and Rognon 2017) in flux and diffusion, with densityFriction contactRatio (the "
+         "density term times (mu1_ii/mu1_ri)^nRho, after the drag of Tripathi and Khakhar 2013). Each is "
+         "fitted jointly over every DEM mixture; LOO = the fit without the case (out of sample)."
+         + (" pre = the joint fit over the " + str(len(j5["cases"])) + " earlier cases ("
+            + ", ".join(j5["cases"]) + "), the prediction made before the " + str(len(new))
+            + " later cases entered any fit (in sample for the earlier cases, marked *)." if j5 else "") + "\n"]
+    for name, v in V.items():
+        P = v["parameters"]
+        L.append(f"- {name}: joint " + ", ".join(f"{p} {v['closure'][p]:.4g}" for p in P)
+                 + f"; mean cost {v['cost']:.4f}, mean leave-one-out cost {v['loo_mean_cost']:.4f}; "
+                 f"{v['runs']} runs, {v['wall_s']:.0f} s (Nelder-Mead {v['maxfev']['joint']} joint / "
+                 f"{v['maxfev']['loo']} per leave-one-out evaluations).")
+    L.append("")
+    cols = [(n, k) for n in V for k in ("joint", "LOO")] + ([("pre", "")] if j5 else [])
+    L.append("| case | " + " | ".join(f"{n} {k}".strip() + ": dCOM err / t_seg err / T" for n, k in cols)
+             + " | LOO targets met (" + ", ".join(V) + ") |")
+    L.append("|---|" + "---|"*len(cols) + "---|")
+    fmt = lambda e, ts, T, met: (f"{e:+.2f}{'' if met[0] else '!'} / {ts*100:+.0f}%{'' if met[1] else '!'}"
+                                 f" / {T:.2f}{'' if met[2] else '!'}")
+    count = {n: [0, 0, 0, 0] for n in V}
+    count_pre = [0, 0, 0, 0]
+    for r in rows:
+        if not r["ok"] or "variants" not in r:
+            continue
+        cells, metc = [], []
+        for n, k in cols:
+            m = r["variants"][n]["joint" if k == "joint" else "loo"] if n != "pre" else r.get("pre", {})
+            if not m:
+                cells.append("n/a")
+                continue
+            t = targets(r, m)
+            cells.append(fmt(*t) + ("*" if n == "pre" and r["case"] not in new else ""))
+            if k == "LOO":
+                count[n][0] += all(t[3])
+                count[n][1] += t[3][0]
+                count[n][2] += t[3][1]
+                count[n][3] += t[3][2]
+                metc.append("/".join("y" if x else "n" for x in t[3]))
+            if n == "pre" and r["case"] in new:
+                for i, x in enumerate((all(t[3]),) + tuple(t[3])):
+                    count_pre[i] += x
+        L.append(f"| {r['case']} | " + " | ".join(cells) + " | " + ", ".join(metc) + " |")
+    nrow = sum(1 for r in rows if r["ok"] and "variants" in r)
+    L.append("\n(! = target missed; met flags y/n for dCOM / t_seg / T.)\n")
+    for n in V:
+        c = count[n]
+        L.append(f"- {n}, out of sample (LOO): all three targets met in {c[0]} of {nrow} cases; dCOM in {c[1]}, "
+                 f"t_seg in {c[2]}, T in {c[3]}.")
+    if j5 and new:
+        L.append(f"- pre (the earlier {len(j5['cases'])}-case fit) on the {len(new)} later cases: all three met in "
+                 f"{count_pre[0]}; dCOM in {count_pre[1]}, t_seg in {count_pre[2]}, T in {count_pre[3]}.")
+    best = calibration.get("default_variant")
+    if best:
+        L.append(f"- Default: {best}, the lower mean leave-one-out cost ("
+                 + ", ".join(f"{n} {v['loo_mean_cost']:.4f}" for n, v in V.items())
+                 + "); the study's closure above (\"joint\") is its joint fit.")
+    L.append("\nGaps of the default's leave-one-out predictions:\n")
+    for r in rows:
+        if not r["ok"] or "variants" not in r or not best:
+            continue
+        why = gap_reason(r, r["variants"][best]["loo"])
+        if why:
+            extra = ""
+            if "base_u_dem" in r:
+                extra = (f" Lowest flowing slab u/sqrt(gH) DEM {r['base_u_dem']:.2g}, the joint fit "
+                         f"{r['base_u_model']:.2g}.")
+            L.append(f"- {r['case']} (R {r['R']:g}, C_i {r['Ci']:g}, theta {r['theta']:g}, DEM steady "
+                     f"{r['steady']}): {why}.{extra}")
+    L.append("")
+    return L
+
+
 def joint_gaps_lines(rows, calibration):
     """'What the gaps mean' of a run with the joint fit: measured, per case
     and for the closure as a whole"""
@@ -477,7 +614,7 @@ def joint_gaps_lines(rows, calibration):
     c = j["closure"]
     L = []
     L.append(f"- The joint fit has {len(j['parameters'])} parameters for {len(j['cases'])} cases; its values "
-             f"are effective parameters of this closure for rock-ice (smooth rock-ice contacts, mu_ri = 0.01; "
+             f"are effective parameters of this closure for rock-ice (the DEM's rock-ice contact friction mu_ri; "
              f"the DEM's 10 % polydispersity; the quasi-steady shear below), not measurements: CD "
              f"{c['CD']:.3g} (published {CLOSURE_DEFAULTS['CD']:g}), frictionFactor {c['frictionFactor']:.3g} "
              f"(published 1), kappaRho {c['kappaRho']:.3g} (kappa 0). kappaRho > 0 means a buoyant rise of ice "
@@ -565,7 +702,8 @@ def joint_gaps_lines(rows, calibration):
                 f"{f0(r['dem_t_seg'])} ({r['case']})" for r in r2) + " against the joint fit's " + ", ".join(
                 f0(r["model_t_seg"]) for r in r2) + f" sqrt(H/g), {min(ratio):.1f} to {max(ratio):.1f} times "
                 "slower, while the final levels are close: the DEM's rise is fast and then flat. The flux is "
-                "proportional to the shear rate, and the model's base shears far less than the DEM's: lowest "
+                "proportional to the mobility (the shear rate, or with mobility fluctuation gammaDot (1 + beta "
+                "I^-1/2)), and the model's base shears far less than the DEM's: lowest "
                 "flowing slab u/sqrt(gH) " + ", ".join(
                     f"DEM {r['base_u_dem']:.2g}, model {r['base_u_model']:.2g}" for r in r2 if "base_u_dem" in r)
                 + " (the quasi-steady NGF column, next bullets).")
@@ -600,7 +738,7 @@ def write_readme(path, args, rows, skipped, closure, t_total, preds=None, calibr
              f"{args.nCells} cells, segregation flux {args.scheme}; the well-mixed start C_i = the mean; run "
              "for the DEM's simulated time.")
     L.append("- Closures (src/granularCore/segregationVelocity.H): "
-             + ", ".join(f"{k} = {v:.4g}" for k, v in closure.items())
+             + ", ".join(f"{k} = {v}" if isinstance(v, str) else f"{k} = {v:.4g}" for k, v in closure.items())
              + ((" (the joint fit over every DEM mixture: `validation/segregation/calibrate` -> "
                  "calibration.json \"joint\"; predictions by leave-one-out)") if staged is not None else
                 (" (calibrated: `validation/segregation/calibrate` -> calibration.json; "
@@ -667,6 +805,7 @@ def write_readme(path, args, rows, skipped, closure, t_total, preds=None, calibr
     elif staged is not None:
         L.extend(joint_results_lines(rows))
         L.append("Plots: " + ", ".join(f"[{r['case']}](plots/{r['case']}.png)" for r in rows if r["ok"]) + "\n")
+        L.extend(variant_lines(rows, calibration))
     else:
         L.append("Model columns: the closure of the run" + (" (calibrated); published: the published closure"
                  if calibration else "") + ".\n")
@@ -1025,9 +1164,9 @@ def main():
             roles = calibration.get("roles", {})
     for kv in args.set:
         k, v = kv.split("=")
-        if k not in closure:
+        if k not in closure and k not in ("mobility", "beta", "densityFriction", "nRho"):
             sys.exit(f"--set: unknown closure coefficient {k} (valid: {', '.join(closure)})")
-        closure[k] = float(v)
+        closure[k] = v if k in ("mobility", "densityFriction") else float(v)
 
     t0 = time.time()
     tmp = tempfile.mkdtemp(prefix="segValidation.")
@@ -1062,6 +1201,22 @@ def main():
                                              staged, args.nCells))
                 res["staged"] = {k: st.get(k, float("nan"))
                                  for k in ("model_dCOM", "model_t_seg", "RMSLE", "T")}
+            if calibration is not None and calibration.get("variants") and staged is not None:
+                res["variants"] = {}
+                for vn, v in calibration["variants"].items():
+                    vm = compare(case, run_model({k: x for k, x in case.items() if k != "prof"}, tmp,
+                                                 dict(CLOSURE_DEFAULTS, **v["closure"]), args.nCells))
+                    vl = {x["left_out"]: x for x in v["loo"]}.get(name, {})
+                    res["variants"][vn] = {
+                        "joint": {k: vm.get(k, float("nan")) for k in ("model_dCOM", "model_t_seg", "RMSLE", "T")},
+                        "loo": {"model_dCOM": vl.get("dCOM"), "model_t_seg": vl.get("t_seg"),
+                                "RMSLE": vl.get("RMSLE"), "T": vl.get("T"), "closure": vl.get("closure")}
+                        if vl else {}}
+                if calibration.get("joint5"):
+                    pm = compare(case, run_model({k: x for k, x in case.items() if k != "prof"}, tmp,
+                                                 dict(CLOSURE_DEFAULTS, **calibration["joint5"]["closure"]),
+                                                 args.nCells))
+                    res["pre"] = {k: pm.get(k, float("nan")) for k in ("model_dCOM", "model_t_seg", "RMSLE", "T")}
             if name in loo:
                 lo = loo[name]
                 res["loo"] = {"model_dCOM": lo["dCOM"], "model_t_seg": lo["t_seg"],

@@ -318,6 +318,26 @@ then
     else
         fail "rockIceFoam with sizeDensity scheme vanLeer"; tail -5 "$v/log.rockIceFoam"
     fi
+    if w="$(runSegregatingChute2D "mobility fluctuation; beta 0.3; densityFriction contactRatio; nRho 1;")" \
+        && grep -q "mobility fluctuation (beta 0.3)" "$w/log.rockIceFoam" \
+        && grep -q "densityFriction contactRatio (nRho 1)" "$w/log.rockIceFoam"
+    then
+        pass "rockIceFoam runs with sizeDensity mobility fluctuation, densityFriction contactRatio (3 s)"
+        checkChute2DConservation "$w" && pass "2D fluctuation: ice volume conserved, C_i bounded, ice rises" \
+            || fail "2D fluctuation conservation / boundedness / direction"
+    else
+        fail "rockIceFoam with sizeDensity mobility fluctuation"; tail -5 "$w/log.rockIceFoam"
+    fi
+    if u="$(runSegregatingChute2D "kapa 0.2;")"
+    then
+        fail "sizeDensityCoeffs kapa rejected"
+    elif grep -q "Unknown entry kapa" "$u/log.rockIceFoam" \
+        && grep -q "nearest valid key: kappa" "$u/log.rockIceFoam"
+    then
+        pass "sizeDensityCoeffs kapa rejected by rockIceFoam, naming the nearest key kappa"
+    else
+        fail "sizeDensityCoeffs unknown entry: message"; tail -5 "$u/log.rockIceFoam"
+    fi
 
     # directionField: a uniform (0 0 1) field must reproduce the default
     n="$(copyCase "$f")"
