@@ -373,6 +373,10 @@ VARIANTS = {
         "fixed": {"mobility": "shearRate", "densityFriction": "none"},
         "params": [("CD", "log", CD_BOUNDS, 0.4), ("frictionFactor", "lin", (0.0, 1.0), 0.15),
                    ("kappaRho", "lin", (-KAPPA_MAX, KAPPA_MAX), 0.3)]},
+    "contactRatio": {
+        "fixed": {"mobility": "shearRate", "densityFriction": "contactRatio"},
+        "params": [("CD", "log", CD_BOUNDS, 0.4), ("frictionFactor", "lin", (0.0, 1.0), 0.15),
+                   ("kappaRho", "lin", (-KAPPA_MAX, KAPPA_MAX), 0.3), ("nRho", "lin", (0.0, 4.0), 1.0)]},
     "fluctuation": {
         "fixed": {"mobility": "fluctuation", "densityFriction": "contactRatio"},
         "params": [("CD", "log", CD_BOUNDS, 0.4), ("frictionFactor", "lin", (0.0, 1.0), 0.15),

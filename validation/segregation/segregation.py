@@ -533,10 +533,13 @@ def variant_lines(rows, calibration):
          f"Targets per case: |dCOM/dCOM_fin model - DEM| <= {TARGET_DCOM:g}, t_seg within "
          f"{TARGET_TSEG*100:.0f} %, Theil's T of u(z) from the predicted C_i(z) <= {TARGET_T:g}. Variants "
          "(`validation/segregation/calibrate --variants`, src/granularCore/segregationVelocity.H): "
-         "shearRate = the published form (mobility gammaDot); fluctuation = mobility gammaDot (1 + beta "
+         "shearRate = the published form (mobility gammaDot); contactRatio = mobility gammaDot with "
+         "densityFriction contactRatio; fluctuation = mobility gammaDot (1 + beta "
          "I^-1/2) (Kharel and Rognon 2017) in flux and diffusion, with densityFriction contactRatio (the "
          "density term times (mu1_ii/mu1_ri)^nRho, after the drag of Tripathi and Khakhar 2013). Each is "
-         "fitted jointly over every DEM mixture; LOO = the fit without the case (out of sample)."
+         "fitted jointly over every DEM mixture; LOO = the fit without the case (out of sample). A "
+         "mobility from the NGF fluidity G itself is no variant: in the column gammaDot = mu G with mu = "
+         "tan theta through the layer, so it is the shear rate up to a constant that CD absorbs."
          + (" pre = the joint fit over the " + str(len(j5["cases"])) + " earlier cases ("
             + ", ".join(j5["cases"]) + "), the prediction made before the " + str(len(new))
             + " later cases entered any fit (in sample for the earlier cases, marked *)." if j5 else "") + "\n"]
@@ -634,7 +637,10 @@ def joint_gaps_lines(rows, calibration):
         txt = (f"- {r['case']}: Delta COM / Delta COM_fin DEM {f3(r['dem_dCOM'])}; joint fit "
                f"{f3(r['model_dCOM'])}, leave-one-out prediction {f3(lo['model_dCOM'])} (CD "
                f"{lo['closure']['CD']:.3g}, f {lo['closure']['frictionFactor']:.3g}, kappaRho "
-               f"{lo['closure']['kappaRho']:.3g}), staged {f3(st.get('model_dCOM', nan))}, published "
+               f"{lo['closure']['kappaRho']:.3g}"
+               + "".join(f", {p} {lo['closure'][p]:.3g}" for p in j["parameters"]
+                         if p not in ("CD", "frictionFactor", "kappaRho"))
+               + f"), staged {f3(st.get('model_dCOM', nan))}, published "
                f"{f3(pb.get('model_dCOM', nan))}; t_seg DEM {f0(r['dem_t_seg'])}, joint {f0(r['model_t_seg'])}, "
                f"leave-one-out {f0(lo['model_t_seg'])} sqrt(H/g)")
         if "lowerHalf_Ci_dem" in r:
