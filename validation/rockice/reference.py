@@ -93,14 +93,19 @@ def inverse_square_cooperativity_length(mu, mu1, d, lam):
 
 
 def ice_segregation_length(closure, d_r, d_i, rho_r, rho_i, Ci):
-    """Segregation length S(C_i) of ice (w_i = gammaDot (1 - C_i) S) of the
-    size-and-density closure; closure: CS, CD, kappa, kappaRho (optional),
-    frictionFactor."""
+    """Segregation length S(C_i) of ice (w_i = m (1 - C_i) S, m the
+    mobility) of the size-and-density closure; closure: CS, CD, kappa,
+    kappaRho (optional), frictionFactor, and optionally densityFriction
+    'contactRatio' with frictionRatio (mu1 of the light species' own law
+    over the rock-ice law's) and nRho: the density term times
+    frictionRatio^nRho (after the drag of Tripathi & Khakhar 2013)."""
     Cr = 1 - Ci
     dbar = Ci*d_i + Cr*d_r
     lnRho = math.log(rho_r/rho_i)
     Clight = Ci if lnRho >= 0 else Cr
     Srho = closure["CD"]*dbar*lnRho*(1 + closure.get("kappaRho", 0.0)*(2*Clight - 1))
+    if closure.get("densityFriction", "none") == "contactRatio":
+        Srho *= closure.get("frictionRatio", 1.0)**closure.get("nRho", 0.0)
     lnR = math.log(d_i/d_r)
     if lnR == 0:
         return Srho
@@ -110,6 +115,17 @@ def ice_segregation_length(closure, d_r, d_i, rho_r, rho_i, Ci):
     Sd = closure["frictionFactor"]*closure["CS"]*dS*abs(lnR)
     return Srho + (1 if ice_large else -1)*Sd*(1 + closure["kappa"]*(CL - (1 - CL)))
 
+
+
+def segregation_mobility(closure, gammaDot, P, rho, dbar):
+    """Mobility m of the closure (F_i = m C_i C_r S, D = A m dbar^2): the
+    shear rate (mobility 'shearRate', the published closure) or, with
+    mobility 'fluctuation', gammaDot (1 + beta I^-1/2) = gammaDot + beta
+    sqrt(gammaDot sqrt(P/rho)/dbar) (Kharel & Rognon 2017, Phys. Rev.
+    Lett. 119, 178001: diffusion of dense flows ~ d^2 sqrt(gammaDot/t_i))."""
+    if closure.get("mobility", "shearRate") != "fluctuation" or not (P > 0 and gammaDot > 0):
+        return gammaDot
+    return gammaDot + closure.get("beta", 0.0)*math.sqrt(gammaDot*math.sqrt(P/rho)/dbar)
 
 class Column:
     """The steady NGF column of Cui et al. (Eq. 7 with G(0) = 0,

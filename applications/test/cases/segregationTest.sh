@@ -73,6 +73,39 @@ then
 else
     fail "kappa 1.5: error message or output"; tail -5 "$b/log"
 fi
+setEntry "$b/system/segregatingColumnDict" closure "{ mobility fluidity; }"
+if ! segregatingColumn -case "$b" > "$b/log" 2>&1 && grep -q "mobility" "$b/log" \
+    && grep -q "fluidity" "$b/log" && grep -q "segregatingColumnDict" "$b/log" \
+    && [ ! -e "$b/postProcessing" ]
+then
+    pass "mobility fluidity rejected, naming the key, the value and the file"
+else
+    fail "mobility fluidity: error message or output"; tail -5 "$b/log"
+fi
+setEntry "$b/system/segregatingColumnDict" closure "{ mobility fluctuation; beta -1; }"
+if ! segregatingColumn -case "$b" > "$b/log" 2>&1 && grep -q "coefficient beta" "$b/log" \
+    && grep -q "segregatingColumnDict" "$b/log" && [ ! -e "$b/postProcessing" ]
+then
+    pass "beta -1 rejected, naming the key and the file"
+else
+    fail "beta -1: error message or output"; tail -5 "$b/log"
+fi
+setEntry "$b/system/segregatingColumnDict" closure "{ densityFriction contact; }"
+if ! segregatingColumn -case "$b" > "$b/log" 2>&1 && grep -q "densityFriction" "$b/log" \
+    && grep -q "contactRatio" "$b/log" && [ ! -e "$b/postProcessing" ]
+then
+    pass "densityFriction contact rejected, naming the key and the valid words"
+else
+    fail "densityFriction contact: error message or output"; tail -5 "$b/log"
+fi
+setEntry "$b/system/segregatingColumnDict" closure "{ kapa 0.1; }"
+if ! segregatingColumn -case "$b" > "$b/log" 2>&1 && grep -q "Unknown entry kapa" "$b/log" \
+    && grep -q "nearest valid key: kappa" "$b/log" && [ ! -e "$b/postProcessing" ]
+then
+    pass "unknown closure entry kapa rejected, naming the nearest key kappa"
+else
+    fail "unknown closure entry: error message or output"; tail -5 "$b/log"
+fi
 setEntry "$b/system/segregatingColumnDict" closure "{ }"
 setEntry "$b/system/segregatingColumnDict" segregation/scheme "linear"
 if ! segregatingColumn -case "$b" > "$b/log" 2>&1 && grep -q "scheme linear" "$b/log" \
@@ -285,6 +318,26 @@ then
             || fail "2D vanLeer conservation / boundedness / direction"
     else
         fail "rockIceFoam with sizeDensity scheme vanLeer"; tail -5 "$v/log.rockIceFoam"
+    fi
+    if w="$(runSegregatingChute2D "mobility fluctuation; beta 0.3; densityFriction contactRatio; nRho 1;")" \
+        && grep -q "mobility fluctuation (beta 0.3)" "$w/log.rockIceFoam" \
+        && grep -q "densityFriction contactRatio (nRho 1)" "$w/log.rockIceFoam"
+    then
+        pass "rockIceFoam runs with sizeDensity mobility fluctuation, densityFriction contactRatio (3 s)"
+        checkChute2DConservation "$w" && pass "2D fluctuation: ice volume conserved, C_i bounded, ice rises" \
+            || fail "2D fluctuation conservation / boundedness / direction"
+    else
+        fail "rockIceFoam with sizeDensity mobility fluctuation"; tail -5 "$w/log.rockIceFoam"
+    fi
+    if u="$(runSegregatingChute2D "kapa 0.2;")"
+    then
+        fail "sizeDensityCoeffs kapa rejected"
+    elif grep -q "Unknown entry kapa" "$u/log.rockIceFoam" \
+        && grep -q "nearest valid key: kappa" "$u/log.rockIceFoam"
+    then
+        pass "sizeDensityCoeffs kapa rejected by rockIceFoam, naming the nearest key kappa"
+    else
+        fail "sizeDensityCoeffs unknown entry: message"; tail -5 "$u/log.rockIceFoam"
     fi
 
     # directionField: a uniform (0 0 1) field must reproduce the default
