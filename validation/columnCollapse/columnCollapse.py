@@ -126,28 +126,6 @@ def sweep_geometry(a):
     return {"L0": L0, "H0": a * L0, "Lx": L0 * (2 + 6 * a), "Ly": 1.5 * a * L0 + 0.05}
 
 
-def read_dem_collapse(path):
-    """A DEM column collapse (demRelease HDF5 of a theta 0 release): the
-    column, its material, the solid depth h(x) at release and at the end."""
-    import h5py
-    with h5py.File(path, "r") as f:
-        at = f.attrs
-        if float(at["params.theta"]) != 0.0:
-            return None
-        dS = float(at["params.dS"])
-        Ci, layered = float(at["params.Ci"]), int(at["params.layered"])
-        mat = "rock" if Ci == 0 else "ice" if Ci == 1 else "iceOverRock" if layered == 1 else None
-        if mat is None:
-            return None
-        x, h = f["profiles/x"][:], f["profiles/h"][:]
-        name = at["name"]
-        name = name.decode() if isinstance(name, bytes) else str(name)
-        return {"name": name, "path": path, "material": mat, "dS": dS,
-                "L0": float(at["params.Lrd"]) * dS, "Lx": (float(at["params.Lsd"]) + float(at["params.Lhd"])) * dS,
-                "x": x, "h0": h[0], "h": h[-1], "bin": float(x[1] - x[0]), "t_rest_s": float(at["t_rest_s"]),
-                "wall_s": float(at["wall_total_s"]), "at_rest": bool(at["at_rest"])}
-
-
 def deposit_measures(x, h_solid, L0, phi, tip_depth):
     """Run-out and height of a deposit given as solid depth per column: the
     tip where the solid depth falls below tip_depth (rockice.runout.tip_from_deepest), the 0.95
@@ -167,7 +145,7 @@ def dem_comparison(paths, cells, work, rerun, rheologies=("local",)):
     the DEM's columns."""
     out = []
     for path, cell, rh in [(p, c, r) for p in paths for c in cells for r in rheologies]:
-        d = read_dem_collapse(path)
+        d = runout.read_dem_collapse(path)
         if d is None:
             continue
         phi = material_phi(d["material"])

@@ -52,6 +52,39 @@ def attribute(f, k, default=None):
     return v
 
 
+def segregation_case(path):
+    """A DEM chute mixture as the segregation study reads it: its
+    parameters, H and bed height, steadiness, the averaging window, the
+    time series of the species' centres of mass and the final slab
+    profiles of u and C_i."""
+    with h5py.File(path, "r") as f:
+        p = {k: attribute(f, k) for k in f.attrs if k.startswith("params.")}
+        case = {
+            "name": os.path.splitext(os.path.basename(path))[0],
+            "path": path,
+            "Ci": float(p.get("params.Ci", float("nan"))),
+            "R": float(p.get("params.R", 1)),
+            "theta": float(p.get("params.theta")),
+            "mu_rr": float(p.get("params.mu_rr", 0.6)),
+            "mu_ii": float(p.get("params.mu_ii", 0.01)),
+            "mu_ri": float(p.get("params.mu_ri", 0.01)),
+            "dS": float(p.get("params.dS", 0.005)),
+            "rhoR": float(p.get("params.rhoR", 2500)),
+            "rhoI": float(p.get("params.rhoI", 1000)),
+            "g": float(p.get("params.g", 9.81)),
+            "H": float(attribute(f, "demProfiles.H_m")),
+            "z_bed": float(attribute(f, "demProfiles.z_bed_m")),
+            "steady": str(attribute(f, "steady", "")),
+            "t_seg_runner": attribute(f, "t_seg_s", ""),
+            "avg": (attribute(f, "average.t_start"), attribute(f, "average.t_end")),
+        }
+        ts = f["timeseries"]
+        case["ts"] = {k: np.array(ts[k]) for k in ("t", "com_ice", "com_rock", "dCOM_over_fin")}
+        pr = f["profiles"]
+        case["prof"] = {k: np.array(pr[k]) for k in ("z", "z_lo", "z_hi", "u", "C_i")}
+    return case
+
+
 def _bool(v):
     return v in (True, 1, "True", "true", "1")
 

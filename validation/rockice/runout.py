@@ -27,6 +27,28 @@ def read_dem_release(path):
                 "Ci_mean": float(f.attrs["demRelease.Ci_mean"]), "dS": float(f.attrs["params.dS"])}
 
 
+def read_dem_collapse(path):
+    """A DEM column collapse (demRelease HDF5 of a theta 0 release): the
+    column, its material, the solid depth h(x) at release and at the end."""
+    import h5py
+    with h5py.File(path, "r") as f:
+        at = f.attrs
+        if float(at["params.theta"]) != 0.0:
+            return None
+        dS = float(at["params.dS"])
+        Ci, layered = float(at["params.Ci"]), int(at["params.layered"])
+        mat = "rock" if Ci == 0 else "ice" if Ci == 1 else "iceOverRock" if layered == 1 else None
+        if mat is None:
+            return None
+        x, h = f["profiles/x"][:], f["profiles/h"][:]
+        name = at["name"]
+        name = name.decode() if isinstance(name, bytes) else str(name)
+        return {"name": name, "path": path, "material": mat, "dS": dS,
+                "L0": float(at["params.Lrd"]) * dS, "Lx": (float(at["params.Lsd"]) + float(at["params.Lhd"])) * dS,
+                "x": x, "h0": h[0], "h": h[-1], "bin": float(x[1] - x[0]), "t_rest_s": float(at["t_rest_s"]),
+                "wall_s": float(at["wall_total_s"]), "at_rest": bool(at["at_rest"])}
+
+
 def read_run(path):
     """A releaseProfiles.py output (release.json) in read_dem_release's layout."""
     m = json.load(open(path))

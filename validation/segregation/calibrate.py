@@ -68,6 +68,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 import segregation as seg  # noqa: E402
+from rockice.dem import segregation_case  # noqa: E402
 from rockice.reference import ice_segregation_length  # noqa: E402
 
 STAGE1_CASE = "mix_R1_C0.5_t20"
@@ -485,7 +486,7 @@ def residuals(data, tmp, closures, nCells, roles):
     import glob
     out = []
     for path in sorted(glob.glob(os.path.join(data, "mix_*.h5"))):
-        case = seg.read_dem(path)
+        case = segregation_case(path)
         if not (0 < case["Ci"] < 1):
             continue
         row = {"case": case["name"], "role": roles.get(case["name"], "prediction")}
@@ -547,7 +548,7 @@ def main():
             print(f"stages 1 and 2 taken from {args.stagesFrom}: CD {closure['CD']:.4g}, "
                   f"frictionFactor {closure['frictionFactor']:.4g}, kappa {closure['kappa']:.4g}")
         elif os.path.isfile(p1):
-            case1 = seg.read_dem(p1)
+            case1 = segregation_case(p1)
             s1, ev1 = stage1(case1, tmp, closure, args.nCells)
             plot_stage1(s1, ev1, closure, os.path.join(args.out, "plots", "calibration_stage1.png"))
             closure["CD"] = s1["CD"]
@@ -564,7 +565,7 @@ def main():
         if prev is not None:
             pass
         elif os.path.isfile(p2):
-            case2 = seg.read_dem(p2)
+            case2 = segregation_case(p2)
             s2, ev2 = stage2(case2, tmp, closure, args.nCells, *args.grid)
             plot_stage2(s2, ev2, closure, os.path.join(args.out, "plots", "calibration_stage2.png"))
             closure["frictionFactor"] = s2["frictionFactor"]
@@ -583,7 +584,7 @@ def main():
         result["roles"] = roles
         # Joint fit over every DEM mixture, with leave-one-out
         import glob
-        allCases = [seg.read_dem(p) for p in sorted(glob.glob(os.path.join(args.data, "mix_*.h5")))]
+        allCases = [segregation_case(p) for p in sorted(glob.glob(os.path.join(args.data, "mix_*.h5")))]
         allCases = [c for c in allCases if 0 < c["Ci"] < 1]
         if prev is not None and ("joint5" in prev or ("joint" in prev
                                                       and len(prev["joint"]["cases"]) < len(allCases))):

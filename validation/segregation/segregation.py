@@ -46,6 +46,7 @@ import numpy as np
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from rockice.dem import attribute, segregation_case  # noqa: E402
 from rockice.foam import read_csv  # noqa: E402
 from rockice.metrics import rmsle_theil  # noqa: E402
 from rockice.reference import ice_segregation_length, table1_law  # noqa: E402
@@ -57,13 +58,6 @@ CLOSURE_DEFAULTS = {"CS": 0.26, "CD": 0.081, "A": 0.042, "kappa": 0.0,
                     "kappaRho": 0.0, "frictionFactor": 1.0}
 ZERO_SPEED = 1e-6     # sqrt(gH): a model speed of 0 in RMSLE
 SCHEME = "upwind"     # segregation flux of segregatingColumn (--scheme)
-
-
-def attr(a, key, default=None):
-    v = a.get(key, default)
-    if isinstance(v, bytes):
-        v = v.decode()
-    return v
 
 
 def t_seg(t, com_ice, com_rock, t_final_from=None):
@@ -81,36 +75,6 @@ def t_seg(t, com_ice, com_rock, t_final_from=None):
         return float("nan")
     k = np.argmax(rise >= 0.9*final)
     return float(t[k])
-
-
-def read_dem(path):
-    with h5py.File(path, "r") as f:
-        a = dict(f.attrs)
-        p = {k: attr(a, k) for k in a if k.startswith("params.")}
-        case = {
-            "name": os.path.splitext(os.path.basename(path))[0],
-            "path": path,
-            "Ci": float(p.get("params.Ci", float("nan"))),
-            "R": float(p.get("params.R", 1)),
-            "theta": float(p.get("params.theta")),
-            "mu_rr": float(p.get("params.mu_rr", 0.6)),
-            "mu_ii": float(p.get("params.mu_ii", 0.01)),
-            "mu_ri": float(p.get("params.mu_ri", 0.01)),
-            "dS": float(p.get("params.dS", 0.005)),
-            "rhoR": float(p.get("params.rhoR", 2500)),
-            "rhoI": float(p.get("params.rhoI", 1000)),
-            "g": float(p.get("params.g", 9.81)),
-            "H": float(attr(a, "demProfiles.H_m")),
-            "z_bed": float(attr(a, "demProfiles.z_bed_m")),
-            "steady": str(attr(a, "steady", "")),
-            "t_seg_runner": attr(a, "t_seg_s", ""),
-            "avg": (attr(a, "average.t_start"), attr(a, "average.t_end")),
-        }
-        ts = f["timeseries"]
-        case["ts"] = {k: np.array(ts[k]) for k in ("t", "com_ice", "com_rock", "dCOM_over_fin")}
-        pr = f["profiles"]
-        case["prof"] = {k: np.array(pr[k]) for k in ("z", "z_lo", "z_hi", "u", "C_i")}
-    return case
 
 
 def dem_final(case):
@@ -698,7 +662,8 @@ def write_readme(path, args, rows, skipped, closure, t_total, preds=None, calibr
              "land.\n")
     L.append("```\nvalidation/segregation/run                      # this file, results.json, plots/\n"
              "validation/segregation/run --set kappa=0.5 --out DIR   # a sensitivity run\n"
-             "validation/segregation/run --ci --out DIR       # the reduced check of ctest\n```\n")
+             "validation/segregation/run --ci --out DIR       # the reduced check of ctest\n"
+             "validation/segregation/run --chute2D            # rockIceFoam's 2D chute on the creeping cases: chute2D.md\n```\n")
     L.append("## Method\n")
     L.append("- Each DEM mixture gives a segregatingColumn case: its theta, H (= z_surface - z_bed of the DEM), "
              "d_r = d_S max(R, 1), d_i = d_r/R, rho 2500/1000, Table 1 laws by contact friction "
@@ -1148,11 +1113,11 @@ def main():
             # segregating chutes only: the planar shear cells (templates/shear.in)
             # and the releases have no steady inclined layer to predict
             with h5py.File(path, "r") as f:
-                template = str(attr(dict(f.attrs), "template", "chute.in"))
+                template = str(attribute(f, "template", "chute.in"))
             if not template.endswith("chute.in"):
                 notChute.append(name)
                 continue
-            case = read_dem(path)
+            case = segregation_case(path)
             if not (0 < case["Ci"] < 1):
                 skipped.append(name)
                 continue

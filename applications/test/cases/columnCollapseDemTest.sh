@@ -18,14 +18,14 @@ if out="$($py - "$work" <<'PYEOF'
 import os, sys
 import numpy as np
 root = os.environ["ROCKICE_PROJECT"]
-from rockice import study
+from rockice import runout, study
 cc = study.import_script("validation/columnCollapse/columnCollapse.py")
 rel = os.path.join(root, "validation", "dem", "data", "releases")
 r = cc.dem_comparison([os.path.join(rel, "col_rock_a1.h5")], [0.01], sys.argv[1], True)
 if len(r) != 1:
     sys.exit("FAIL the comparison ran no case")
 r = r[0]
-d = cc.read_dem_collapse(os.path.join(rel, "col_rock_a1.h5"))
+d = runout.read_dem_collapse(os.path.join(rel, "col_rock_a1.h5"))
 m = __import__("json").load(open(os.path.join(sys.argv[1], "dem_col_rock_a1_c0.01", "columnCollapse", "column",
                                               "collapse.json")))
 phi = cc.material_phi("rock")
@@ -38,7 +38,7 @@ e = (r["continuum"]["runout_tip"] - r["dem"]["runout_tip"]) / r["dem"]["runout_t
 print(("PASS" if abs(e) <= 0.10 else "FAIL") + f" run-out (x_tip - L0)/L0: continuum {r['continuum']['runout_tip']:.2f}, "
       f"DEM {r['dem']['runout_tip']:.2f} ({100 * e:+.1f} %, limit 10); H_inf/L0 {r['continuum']['H_inf_over_L0']:.2f} "
       f"against {r['dem']['H_inf_over_L0']:.2f} (reported)")
-inc = cc.read_dem_collapse(os.path.join(rel, "rel_rock_t30.h5"))
+inc = runout.read_dem_collapse(os.path.join(rel, "rel_rock_t30.h5"))
 print(("PASS" if inc is None else "FAIL") + " a release on a 30 deg incline is not taken for a collapse")
 PYEOF
 )"
