@@ -163,29 +163,8 @@ bool writeHDF5
     std::string& error
 )
 {
-    const std::string tmp = path + ".tmp";
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);   // errors reported here
-
-    const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (file < 0)
-    {
-        error = "cannot create HDF5 file " + tmp;
-        return false;
-    }
-
-    bool ok = writeAttributes(file, meta);
-    const hid_t group = H5Gcreate2(file, "profile", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    ok = ok && group >= 0 && writeDatasets(group, t);
-    if (group >= 0) H5Gclose(group);
-    ok = (H5Fclose(file) >= 0) && ok;
-
-    if (!ok)
-    {
-        error = "writing HDF5 file " + tmp + " failed";
-        std::remove(tmp.c_str());
-        return false;
-    }
-    return moveIntoPlace(tmp, path, error);
+    // One group "profile" with no attributes of its own: the batch layout
+    return writeBatchHDF5(path, {{"profile", &t, metadata()}}, meta, error);
 }
 
 
