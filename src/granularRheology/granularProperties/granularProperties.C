@@ -49,6 +49,27 @@ std::size_t editDistance(const std::string& a, const std::string& b)
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
+std::string Foam::nearestKey
+(
+    const std::string& key,
+    const std::vector<std::string>& valid
+)
+{
+    std::string nearest;
+    std::size_t nearestDistance = std::string::npos;
+    for (const std::string& k : valid)
+    {
+        const std::size_t d = editDistance(key, k);
+        if (d < nearestDistance)
+        {
+            nearest = k;
+            nearestDistance = d;
+        }
+    }
+    return nearest;
+}
+
+
 void Foam::checkKeys
 (
     const dictionary& dict,
@@ -77,20 +98,11 @@ void Foam::checkKeys
         }
         if (!found)
         {
-            const char* nearest = *known.begin();
-            std::size_t nearestDistance = editDistance(key, nearest);
-            for (const char* k : known)
-            {
-                const std::size_t d = editDistance(key, k);
-                if (d < nearestDistance)
-                {
-                    nearest = k;
-                    nearestDistance = d;
-                }
-            }
+            const std::string nearest =
+                nearestKey(key, std::vector<std::string>(known.begin(), known.end()));
             FatalIOErrorInFunction(dict)
                 << "Unknown entry '" << key << "' in " << dict.name()
-                << " (did you mean '" << nearest << "'?)" << nl
+                << " (did you mean '" << nearest.c_str() << "'?)" << nl
                 << "    valid:";
             for (const char* k : known)
             {

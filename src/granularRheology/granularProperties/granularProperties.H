@@ -106,6 +106,8 @@ SourceFiles
 #include "granularViscosity.H"
 
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace Foam
 {
@@ -260,6 +262,11 @@ auto checkedInput(const dictionary& dict, Function&& f) -> decltype(f());
 
 //- The subdictionary reached by the dotted path in key as far as it exists
 const dictionary& dictionaryOfKey(const dictionary& dict, const std::string& key);
+
+//- The key of valid nearest to key in edit distance (Levenshtein:
+//  insertions, deletions, substitutions; the first of equals), to name the
+//  key a misspelt one was meant to be
+std::string nearestKey(const std::string& key, const std::vector<std::string>& valid);
 
 //- FatalIOError for an entry of dict that is not one of known (naming it,
 //  the file and the nearest known key); with anyCoeffs, <model>Coeffs

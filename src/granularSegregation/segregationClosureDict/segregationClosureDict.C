@@ -1,40 +1,10 @@
 #include "segregationClosureDict.H"
+#include "granularProperties.H"
 #include "inputError.H"
 #include "error.H"
 
 #include <algorithm>
 #include <sstream>
-
-namespace
-{
-
-//- Levenshtein distance (insertions, deletions, substitutions)
-std::size_t editDistance(const std::string& a, const std::string& b)
-{
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j)
-    {
-        row[j] = j;
-    }
-    for (std::size_t i = 1; i <= a.size(); ++i)
-    {
-        std::size_t diag = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j)
-        {
-            const std::size_t up = row[j];
-            row[j] = std::min
-            (
-                {row[j] + 1, row[j-1] + 1, diag + (a[i-1] == b[j-1] ? 0 : 1)}
-            );
-            diag = up;
-        }
-    }
-    return row[b.size()];
-}
-
-} // End anonymous namespace
-
 
 const Foam::wordList& Foam::segregationClosureKeys()
 {
@@ -56,20 +26,11 @@ void Foam::checkSegregationKeys(const dictionary& dict, const wordList& keys)
         {
             continue;
         }
-        word nearest;
-        std::size_t best = std::string::npos;
-        for (const word& v : keys)
-        {
-            const std::size_t dist = editDistance(k, v);
-            if (dist < best)
-            {
-                best = dist;
-                nearest = v;
-            }
-        }
+        const std::string nearest =
+            nearestKey(k, std::vector<std::string>(keys.begin(), keys.end()));
         FatalIOErrorInFunction(dict)
             << "Unknown entry " << k << " in " << dict.name()
-            << " (nearest valid key: " << nearest << "; valid: "
+            << " (nearest valid key: " << nearest.c_str() << "; valid: "
             << keys << ")" << nl << exit(FatalIOError);
     }
 }
