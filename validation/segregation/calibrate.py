@@ -119,6 +119,20 @@ class Evaluator:
         return e_t + e_c, e_t, e_c
 
 
+def loo_row(left, ev, closure, cost_fit, tmp, nCells):
+    """The leave-one-out record of a case: the fit without it (closure,
+    cost_fit), its cost terms and its measures as a prediction"""
+    m = ev.model(closure)
+    r = seg.compare(left, seg.run_model(left, tmp, closure, nCells))
+    shutil.rmtree(os.path.join(tmp, left["name"]), ignore_errors=True)
+    e_t, e_c = cost_terms(left, m)
+    return {"left_out": left["name"], "closure": closure, "cost_fit": cost_fit,
+            "cost_left_out": e_t + e_c, "cost_dCOM_t": e_t, "cost_Ci_final": e_c,
+            "dCOM": r.get("model_dCOM"), "t_seg": r.get("model_t_seg"),
+            "RMSLE": r.get("RMSLE"), "T": r.get("T"), "dem_dCOM": r["dem_dCOM"],
+            "dem_t_seg": r["dem_t_seg"]}
+
+
 def sinks_at_02(case2, closure):
     """Segregation length of ice at C_i = 0.2 for the species of the R = 2
     DEM case, in d_S (negative: ice sinks there)"""
@@ -289,15 +303,7 @@ def joint(cases, tmp, base, nCells, grid, fev=(120, 50)):
     for k, left in enumerate(cases):
         rest = [ev for j, ev in enumerate(evs) if j != k]
         clk, Jk, _, _ = joint_fit(rest, base, joint_x(cl), maxfev=fev[1])
-        m = evs[k].model(clk)
-        r = seg.compare(left, seg.run_model(left, tmp, clk, nCells))
-        shutil.rmtree(os.path.join(tmp, left["name"]), ignore_errors=True)
-        e_t, e_c = cost_terms(left, m)
-        row = {"left_out": left["name"], "closure": clk, "cost_fit": Jk,
-               "cost_left_out": e_t + e_c, "cost_dCOM_t": e_t, "cost_Ci_final": e_c,
-               "dCOM": r.get("model_dCOM"), "t_seg": r.get("model_t_seg"),
-               "RMSLE": r.get("RMSLE"), "T": r.get("T"), "dem_dCOM": r["dem_dCOM"],
-               "dem_t_seg": r["dem_t_seg"]}
+        row = loo_row(left, evs[k], clk, Jk, tmp, nCells)
         out["loo"].append(row)
         print(f"  leave out {left['name']}: CD {clk['CD']:.4g}, f {clk['frictionFactor']:.4g}, "
               f"kappaRho {clk['kappaRho']:.4g}; its dCOM/dCOM_fin {row['dCOM']:.3f} (DEM "
@@ -459,15 +465,7 @@ def variant_joint(name, cases, tmp, base, start, nCells, fev, evs=None):
     for k, left in enumerate(cases):
         rest = [ev for j, ev in enumerate(evs) if j != k]
         clk, Jk, _, _ = variant_fit(rest, base, spec, variant_x(spec, cl), fev[1], LOO_SIMPLEX_SCALE)
-        m = evs[k].model(clk)
-        r = seg.compare(left, seg.run_model(left, tmp, clk, nCells))
-        shutil.rmtree(os.path.join(tmp, left["name"]), ignore_errors=True)
-        e_t, e_c = cost_terms(left, m)
-        row = {"left_out": left["name"], "closure": clk, "cost_fit": Jk,
-               "cost_left_out": e_t + e_c, "cost_dCOM_t": e_t, "cost_Ci_final": e_c,
-               "dCOM": r.get("model_dCOM"), "t_seg": r.get("model_t_seg"),
-               "RMSLE": r.get("RMSLE"), "T": r.get("T"), "dem_dCOM": r["dem_dCOM"],
-               "dem_t_seg": r["dem_t_seg"]}
+        row = loo_row(left, evs[k], clk, Jk, tmp, nCells)
         out["loo"].append(row)
         print(f"  {name}: leave out {left['name']}: " + ", ".join(f"{p} {clk[p]:.4g}" for p in params)
               + f"; its dCOM/dCOM_fin {row['dCOM']:.3f} (DEM {row['dem_dCOM']:.3f}), cost "
