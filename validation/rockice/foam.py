@@ -147,6 +147,22 @@ def min_max_history(folder, name):
     return (lo, hi, n) if n else None
 
 
+def species_centres_of_mass(case, z):
+    """Heights of the centres of mass of ice and rock, alpha C_i and
+    alpha (1 - C_i) weighted over the cells (z: the cell centres' height),
+    in each time folder of a case that holds Ci: arrays (t, com_ice,
+    com_rock)."""
+    t, ci, cr = [], [], []
+    for tt, d in time_folders(case, "Ci"):
+        a = internal_field(os.path.join(case, d, "alpha.granular"))*np.ones(len(z))
+        c = internal_field(os.path.join(case, d, "Ci"))*np.ones(len(z))
+        i, r = a*c, a*(1 - c)
+        t.append(tt)
+        ci.append(float((i*z).sum()/i.sum()))
+        cr.append(float((r*z).sum()/r.sum()))
+    return np.array(t), np.array(ci), np.array(cr)
+
+
 def read_csv(path):
     """A comma-separated table with a header row (ngfColumn's and
     segregatingColumn's profile.csv and timeseries.csv, the column sets of

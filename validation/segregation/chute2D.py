@@ -134,21 +134,11 @@ def run(case, closure, work, cells):
                     "wall_s": time.time() - t0}, d
     wall = time.time() - t0
     z = foam.internal_field(os.path.join(d, "0", "Cz"))
-    times = sorted((x for x in os.listdir(d) if re.fullmatch(r"[0-9.e+-]+", x) and float(x) > 0), key=float)
     n = len(z)
     H = case["H"]
-    t, ci, cr = [0.0], [], []
-    for tt in ["0"] + times:
-        a = foam.internal_field(os.path.join(d, tt, "alpha.granular"))*np.ones(n)
-        c = foam.internal_field(os.path.join(d, tt, "Ci"))*np.ones(n)
-        i, r = a*c, a*(1 - c)
-        if tt != "0":
-            t.append(float(tt))
-        ci.append(float((i*z).sum()/i.sum()))
-        cr.append(float((r*z).sum()/r.sum()))
-    t, ci, cr = map(np.array, (t, ci, cr))
+    t, ci, cr = foam.species_centres_of_mass(d, z)
+    last = foam.time_folders(d, "U")[-1][1]
     ts = {"t": t, "com_ice": ci, "com_rock": cr, "dCOM_over_fin": (ci - cr)/(0.5*H)}
-    last = times[-1]
     U = foam.internal_field(os.path.join(d, last, "U"))
     a = foam.internal_field(os.path.join(d, last, "alpha.granular"))*np.ones(n)
     c = foam.internal_field(os.path.join(d, last, "Ci"))*np.ones(n)

@@ -8,7 +8,6 @@ t_seg and the velocity at the surface; writes segregation.png.
     plotSegregating.py CASE
 """
 import os
-import re
 import sys
 
 import matplotlib
@@ -16,24 +15,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from rockice.foam import internal_field as field, read_csv, species_centres_of_mass, time_folders  # noqa: E402
+
 H, G = 0.1, 9.81
-
-
-def field(path):
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\((.*?)\n\)\s*;", text, re.S)
-    if m:
-        vals = np.array([float(x) for x in m.group(3).replace("(", " ").replace(")", " ").split()])
-        return vals.reshape(int(m.group(2)), 3) if m.group(1) == "vector" else vals
-    v = re.search(r"internalField\s+uniform\s+([^;]+);", text).group(1).strip()
-    return np.array([float(x) for x in v.strip("()").split()]) if v.startswith("(") else float(v)
-
-
-def read_csv(path):
-    lines = [l for l in open(path) if not l.startswith("#")]
-    names = lines[0].strip().split(",")
-    d = np.array([[float(x) for x in l.split(",")] for l in lines[1:] if l.strip()])
-    return {n: d[:, k] for k, n in enumerate(names)}
 
 
 def t_seg(t, ci, cr):
@@ -46,20 +30,12 @@ def t_seg(t, ci, cr):
 def main(case):
     z = field(os.path.join(case, "0", "Cz"))
     n = len(z)
-    times = sorted((d for d in os.listdir(case) if re.fullmatch(r"[0-9.e+-]+", d)), key=float)
-    t, ci, cr, dcom = [], [], [], []
-    for tt in times:
-        a = field(os.path.join(case, tt, "alpha.granular"))*np.ones(n)
-        c = field(os.path.join(case, tt, "Ci"))*np.ones(n)
-        i, r = a*c, a*(1 - c)
-        t.append(float(tt))
-        ci.append((i*z).sum()/i.sum())
-        cr.append((r*z).sum()/r.sum())
-        dcom.append((ci[-1] - cr[-1])/(0.5*H))
-    t, ci, cr, dcom = map(np.array, (t, ci, cr, dcom))
-    U = field(os.path.join(case, times[-1], "U"))
-    a = field(os.path.join(case, times[-1], "alpha.granular"))*np.ones(n)
-    c = field(os.path.join(case, times[-1], "Ci"))*np.ones(n)
+    t, ci, cr = species_centres_of_mass(case, z)
+    dcom = (ci - cr)/(0.5*H)
+    last = time_folders(case, "U")[-1][1]
+    U = field(os.path.join(case, last, "U"))
+    a = field(os.path.join(case, last, "alpha.granular"))*np.ones(n)
+    c = field(os.path.join(case, last, "Ci"))*np.ones(n)
     g = a > 0.5
     col = read_csv(os.path.join(case, "postProcessing", "segregatingColumn", "timeseries.csv"))
     pr = read_csv(os.path.join(case, "postProcessing", "segregatingColumn", "profile.csv"))
