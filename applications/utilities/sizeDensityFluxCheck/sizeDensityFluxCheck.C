@@ -84,7 +84,8 @@ int main(int argc, char *argv[])
     }
 
     // The scene's one parse, which sizeDensity also finds in the registry
-    const dictionary& props = granularProperties::New(mesh).dict();
+    const granularProperties& scene = granularProperties::New(mesh);
+    const dictionary& props = scene.dict();
 
     auto Cof = [&](scalar z) { return Cbar + amp*std::tanh((z - z0)/width); };
     auto dCof = [&](scalar z)
@@ -135,8 +136,8 @@ int main(int argc, char *argv[])
     }
     U.checkIn();
 
-    const word type(props.get<word>("segregation"));
-    const dictionary& coeffs = props.subDict(type + "Coeffs");
+    const word& type = scene.segregation();
+    const dictionary coeffs(scene.segregationCoeffs());
     autoPtr<segregationModel> model
     (
         segregationModel::New(type, coeffs, alpha, Ci)
@@ -152,15 +153,8 @@ int main(int argc, char *argv[])
     model->correct();
     const surfaceScalarField F(model->flux());
 
-    const dictionary& sp = props.subDict("species");
-    const granularCore::species rock
-    {
-        sp.subDict("rock").get<scalar>("d"), sp.subDict("rock").get<scalar>("rho")
-    };
-    const granularCore::species ice
-    {
-        sp.subDict("ice").get<scalar>("d"), sp.subDict("ice").get<scalar>("rho")
-    };
+    const granularCore::species& rock = scene.mixtureRheology().rock();
+    const granularCore::species& ice = scene.mixtureRheology().ice();
     const granularCore::segregationClosure& cl = sd->closure();
     const vector up(coeffs.get<vector>("direction")/mag(coeffs.get<vector>("direction")));
 
